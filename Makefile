@@ -1,0 +1,184 @@
+# ace-rt build. Plain GNU Make, everything out of tree under build/.
+#
+#   make                      build the library, the `ace` binary and every test suite
+#   make test                 build and run every CppUTest suite (last line: "N passed, M failed")
+#   make bench                run the benchmarks; each appends JSON lines to build/bench/results.jsonl
+#   make asan | make tsan     the test suite under ASan+UBSan / under TSan
+#   make CROSS=aarch64-linux-gnu- test
+#                             cross-build for the ARM64 board and run the tests under qemu-aarch64
+#   make format | format-check
+#
+# Variants live side by side: build/ (host release), build/asan, build/tsan, build/aarch64.
+
+CROSS ?=
+SAN ?=
+V ?= 0
+
+ifeq ($(V),0)
+  Q := @
+else
+  Q :=
+endif
+
+ifeq ($(SAN),fuzz)
+  CXX := clang++
+else
+  CXX := $(CROSS)g++
+endif
+AR := $(CROSS)ar
+
+ifneq ($(CROSS),)
+  TRIPLE := $(patsubst %-,%,$(CROSS))
+  ifeq ($(TRIPLE),aarch64-linux-gnu)
+    VARIANT := aarch64
+  else
+    $(error unsupported CROSS=$(CROSS); the supported target is aarch64-linux-gnu-)
+  endif
+  # Target libraries (CppUTest and friends) come from a private sysroot of Debian arm64
+  # packages made by scripts/setup; the C and C++ runtime come with the cross compiler.
+  SYSROOT ?= /opt/ace-rt/sysroot-aarch64
+  EMU ?= qemu-aarch64-static -L /usr/$(TRIPLE)
+  TARGET_LIBDIR := $(SYSROOT)/usr/lib/$(TRIPLE)
+  CPPUTEST_CFLAGS := -isystem $(SYSROOT)/usr/include
+  CPPUTEST_LIBS := $(TARGET_LIBDIR)/libCppUTest.a $(TARGET_LIBDIR)/libCppUTestExt.a
+else
+  VARIANT := $(if $(SAN),$(SAN),release)
+  EMU ?=
+  CPPUTEST_CFLAGS := $(shell pkg-config --cflags cpputest 2>/dev/null)
+  CPPUTEST_LIBS := $(shell pkg-config --libs cpputest 2>/dev/null || echo -lCppUTest -lCppUTestExt)
+endif
+
+ifeq ($(VARIANT),release)
+  OUT := build
+else
+  OUT := build/$(VARIANT)
+endif
+
+SAN_FLAGS_asan := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+# libFuzzer builds use Debian's clang; every object gets coverage, the fuzz binaries the driver.
+SAN_FLAGS_fuzz := -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+SAN_FLAGS_tsan := -fsanitize=thread -fno-omit-frame-pointer
+ifneq ($(SAN),)
+  ifeq ($(SAN_FLAGS_$(SAN)),)
+    $(error unknown SAN=$(SAN); use asan or tsan)
+  endif
+endif
+SAN_FLAGS := $(SAN_FLAGS_$(SAN))
+
+OPT ?= -O2
+WARN := -Wall -Wextra -Werror -Wshadow -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual
+CPPFLAGS := -I. -isystem /usr/include/eigen3 -DEIGEN_MPL2_ONLY -D_GNU_SOURCE
+CXXFLAGS := -std=c++20 $(OPT) -g $(WARN) -fno-plt -pthread $(SAN_FLAGS) -MMD -MP
+LDFLAGS := -pthread $(SAN_FLAGS)
+LDLIBS := -ldl
+
+# ---- sources ---------------------------------------------------------------------------------
+LIB_DIRS := firmware_like hal pipeline robots calib
+# The allocation guard replaces malloc and friends; it is linked as an object into every binary
+# so the interposition never depends on archive member order.
+ALLOC_SRC := firmware_like/alloc_guard.cpp
+MAIN_SRC := firmware_like/main.cpp
+LIB_SRCS := $(filter-out $(ALLOC_SRC) $(MAIN_SRC),$(shell find $(LIB_DIRS) -name '*.cpp' 2>/dev/null | sort))
+
+obj = $(patsubst %.cpp,$(OUT)/obj/%.o,$(1))
+
+LIB_OBJS := $(call obj,$(LIB_SRCS))
+ALLOC_OBJ := $(call obj,$(ALLOC_SRC))
+LIBACE := $(OUT)/lib/libace.a
+ACE_BIN := $(OUT)/bin/ace
+
+# Test suites: every folder test/<suite>/ except the shared and non-suite folders.
+NON_SUITES := common bench fuzz fixtures
+TEST_SUITES := $(filter-out $(NON_SUITES),$(notdir $(patsubst %/,%,$(wildcard test/*/))))
+TEST_COMMON_OBJS := $(call obj,$(wildcard test/common/*.cpp))
+TEST_BINS := $(addprefix $(OUT)/test/,$(TEST_SUITES))
+
+FUZZ_SRCS := $(wildcard test/fuzz/*_fuzz.cpp)
+FUZZ_BINS := $(patsubst test/fuzz/%.cpp,$(OUT)/fuzz/%,$(FUZZ_SRCS))
+FUZZ_SECONDS ?= 20
+
+BENCH_SRCS := $(wildcard test/bench/*.cpp)
+BENCH_MAINS := $(filter test/bench/bench_%.cpp,$(BENCH_SRCS))
+BENCH_COMMON_OBJS := $(call obj,$(filter-out $(BENCH_MAINS),$(BENCH_SRCS)))
+BENCH_BINS := $(patsubst test/bench/%.cpp,$(OUT)/bench/%,$(BENCH_MAINS))
+
+# ---- rules -----------------------------------------------------------------------------------
+.PHONY: all lib tests test bench asan tsan fuzz fuzz-run format format-check clean help
+.DEFAULT_GOAL := all
+
+all: $(ACE_BIN) $(TEST_BINS)
+lib: $(LIBACE)
+tests: $(TEST_BINS)
+
+$(OUT)/obj/%.o: %.cpp
+	@mkdir -p $(dir $@)
+	@echo "  CXX   $<"
+	$(Q)$(CXX) $(CPPFLAGS) $(CXXFLAGS) $(EXTRA_CXXFLAGS_$(firstword $(subst /, ,$<))) -c $< -o $@
+
+# Test sources see CppUTest's headers; nothing else does.
+$(OUT)/obj/test/%.o: CPPFLAGS += $(CPPUTEST_CFLAGS)
+# Benchmarks compare against peers (boost::lockfree) whose headers are host-only.
+$(OUT)/obj/test/bench/%.o: CPPFLAGS += -DACE_BENCH
+
+$(LIBACE): $(LIB_OBJS)
+	@mkdir -p $(dir $@)
+	@echo "  AR    $@"
+	$(Q)rm -f $@ && $(AR) rcs $@ $^
+
+$(ACE_BIN): $(call obj,$(MAIN_SRC)) $(ALLOC_OBJ) $(LIBACE)
+	@mkdir -p $(dir $@)
+	@echo "  LINK  $@"
+	$(Q)$(CXX) $(LDFLAGS) -o $@ $^ $(LDLIBS)
+
+define suite_rule
+$(OUT)/test/$(1): $(call obj,$(wildcard test/$(1)/*.cpp)) $(TEST_COMMON_OBJS) $(ALLOC_OBJ) $(LIBACE)
+	@mkdir -p $$(dir $$@)
+	@echo "  LINK  $$@"
+	$(Q)$(CXX) $(LDFLAGS) -o $$@ $$^ $(CPPUTEST_LIBS) $(LDLIBS)
+endef
+$(foreach s,$(TEST_SUITES),$(eval $(call suite_rule,$(s))))
+
+$(OUT)/bench/%: $(OUT)/obj/test/bench/%.o $(BENCH_COMMON_OBJS) $(ALLOC_OBJ) $(LIBACE)
+	@mkdir -p $(dir $@)
+	@echo "  LINK  $@"
+	$(Q)$(CXX) $(LDFLAGS) -o $@ $^ $(LDLIBS)
+
+test: $(TEST_BINS) $(ACE_BIN)
+	@EMU="$(EMU)" scripts/run-tests $(TEST_BINS)
+
+bench: $(BENCH_BINS)
+	@mkdir -p build/bench
+	@EMU="$(EMU)" scripts/run-benches $(BENCH_BINS)
+
+$(OUT)/fuzz/%: $(OUT)/obj/test/fuzz/%.o $(ALLOC_OBJ) $(LIBACE)
+	@mkdir -p $(dir $@)
+	@echo "  LINK  $@"
+	$(Q)$(CXX) $(LDFLAGS) -fsanitize=fuzzer -o $@ $^ $(LDLIBS)
+
+# Each fuzz target runs for FUZZ_SECONDS from its seed corpus test/fuzz/corpus/<target>/.
+fuzz:
+	$(Q)$(MAKE) --no-print-directory SAN=fuzz fuzz-run
+
+fuzz-run: $(FUZZ_BINS)
+	@FUZZ_SECONDS=$(FUZZ_SECONDS) scripts/run-fuzz $(FUZZ_BINS)
+
+asan:
+	$(Q)$(MAKE) --no-print-directory SAN=asan test
+
+tsan:
+	$(Q)$(MAKE) --no-print-directory SAN=tsan test
+
+FORMAT_FILES = $(shell git ls-files '*.cpp' '*.hpp' 2>/dev/null)
+format:
+	$(Q)clang-format -i $(FORMAT_FILES)
+
+format-check:
+	$(Q)clang-format --dry-run --Werror $(FORMAT_FILES) && echo "format: clean"
+
+clean:
+	rm -rf build/obj build/lib build/bin build/test build/asan build/tsan build/fuzz build/aarch64
+
+help:
+	@sed -n '1,14p' Makefile
+
+-include $(shell find $(OUT)/obj -name '*.d' 2>/dev/null)

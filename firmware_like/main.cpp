@@ -1,0 +1,34 @@
+// `ace`: the single ace-rt binary. Dispatches to subcommands.
+
+#include <cstdio>
+#include <cstring>
+#include <iterator>
+
+#include "firmware_like/commands.hpp"
+
+namespace {
+
+constexpr ace::cmd::Command kCommands[] = {
+    {"run", "run the teleoperation pipeline (default: the simulated rig)", ace::cmd::run},
+};
+
+void print_usage() {
+  std::printf("usage: ace <command> [options]\n\ncommands:\n");
+  for (const auto& c : kCommands) std::printf("  %-10s %s\n", c.name, c.summary);
+  std::printf("\n'ace <command> --help' describes each command.\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
+    print_usage();
+    return argc < 2 ? 2 : 0;
+  }
+  for (const auto& c : kCommands) {
+    if (std::strcmp(argv[1], c.name) == 0) return c.run(argc, argv, 2);
+  }
+  std::fprintf(stderr, "ace: unknown command '%s'\n\n", argv[1]);
+  print_usage();
+  return 2;
+}
