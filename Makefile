@@ -37,8 +37,10 @@ ifneq ($(CROSS),)
   # Target libraries (CppUTest and friends) come from a private sysroot of Debian arm64
   # packages made by scripts/setup; the C and C++ runtime come with the cross compiler.
   SYSROOT ?= /opt/ace-rt/sysroot-aarch64
-  EMU ?= qemu-aarch64-static -L /usr/$(TRIPLE)
   TARGET_LIBDIR := $(SYSROOT)/usr/lib/$(TRIPLE)
+  # The emulated loader finds libc in the toolchain's tree and the project's libraries in the
+  # sysroot.
+  EMU ?= qemu-aarch64-static -L /usr/$(TRIPLE) -E LD_LIBRARY_PATH=$(TARGET_LIBDIR)
   CPPUTEST_CFLAGS := -isystem $(SYSROOT)/usr/include
   CPPUTEST_LIBS := $(TARGET_LIBDIR)/libCppUTest.a $(TARGET_LIBDIR)/libCppUTestExt.a
 else
@@ -70,10 +72,36 @@ WARN := -Wall -Wextra -Werror -Wshadow -Wnon-virtual-dtor -Wcast-align -Woverloa
 CPPFLAGS := -I. -isystem /usr/include/eigen3 -DEIGEN_MPL2_ONLY -D_GNU_SOURCE
 CXXFLAGS := -std=c++20 $(OPT) -g $(WARN) -fno-plt -pthread $(SAN_FLAGS) -MMD -MP
 LDFLAGS := -pthread $(SAN_FLAGS)
+ifneq ($(CROSS),)
+  LDFLAGS += -L$(TARGET_LIBDIR) -Wl,-rpath-link,$(TARGET_LIBDIR)
+endif
 LDLIBS := -ldl
 
 # ---- sources ---------------------------------------------------------------------------------
 LIB_DIRS := firmware_like hal pipeline robots calib
+
+# Each area may carry a module.mk fragment that names what it needs from outside:
+#   LIB_PKGS += <pkg-config names>      compile flags for every object, libs for every binary
+#   LIB_LDLIBS += -l...                 raw libraries (no .pc file) for every binary
+#   TEST_LDLIBS_<suite> += ...          extra libraries for one test suite
+#   BENCH_LDLIBS_<bench> += ...         extra libraries for one benchmark (peers such as KDL)
+#   BENCH_CPPFLAGS += ...               extra compile flags for benchmark objects
+LIB_PKGS :=
+LIB_LDLIBS :=
+BENCH_CPPFLAGS :=
+include $(sort $(shell find $(LIB_DIRS) test -name module.mk 2>/dev/null))
+
+ifneq ($(CROSS),)
+  PKG_CONFIG := PKG_CONFIG_SYSROOT_DIR=$(SYSROOT) PKG_CONFIG_LIBDIR=$(TARGET_LIBDIR)/pkgconfig:$(SYSROOT)/usr/share/pkgconfig pkg-config
+else
+  PKG_CONFIG := pkg-config
+endif
+ifneq ($(strip $(LIB_PKGS)),)
+  PKG_CFLAGS := $(shell $(PKG_CONFIG) --cflags $(LIB_PKGS))
+  PKG_LIBS := $(shell $(PKG_CONFIG) --libs $(LIB_PKGS))
+endif
+CPPFLAGS += $(PKG_CFLAGS)
+LDLIBS := $(PKG_LIBS) $(LIB_LDLIBS) $(LDLIBS)
 # The allocation guard replaces malloc and friends; it is linked as an object into every binary
 # so the interposition never depends on archive member order.
 ALLOC_SRC := firmware_like/alloc_guard.cpp
@@ -98,7 +126,8 @@ FUZZ_BINS := $(patsubst test/fuzz/%.cpp,$(OUT)/fuzz/%,$(FUZZ_SRCS))
 FUZZ_SECONDS ?= 20
 
 BENCH_SRCS := $(wildcard test/bench/*.cpp)
-BENCH_MAINS := $(filter test/bench/bench_%.cpp,$(BENCH_SRCS))
+# A benchmark is a test/bench/ file that defines main(); the others are shared helpers.
+BENCH_MAINS := $(sort $(shell grep -l '^int main' $(BENCH_SRCS) /dev/null 2>/dev/null))
 BENCH_COMMON_OBJS := $(call obj,$(filter-out $(BENCH_MAINS),$(BENCH_SRCS)))
 BENCH_BINS := $(patsubst test/bench/%.cpp,$(OUT)/bench/%,$(BENCH_MAINS))
 
@@ -118,7 +147,7 @@ $(OUT)/obj/%.o: %.cpp
 # Test sources see CppUTest's headers; nothing else does.
 $(OUT)/obj/test/%.o: CPPFLAGS += $(CPPUTEST_CFLAGS)
 # Benchmarks compare against peers (boost::lockfree) whose headers are host-only.
-$(OUT)/obj/test/bench/%.o: CPPFLAGS += -DACE_BENCH
+$(OUT)/obj/test/bench/%.o: CPPFLAGS += -DACE_BENCH $(BENCH_CPPFLAGS)
 
 $(LIBACE): $(LIB_OBJS)
 	@mkdir -p $(dir $@)
@@ -134,14 +163,14 @@ define suite_rule
 $(OUT)/test/$(1): $(call obj,$(wildcard test/$(1)/*.cpp)) $(TEST_COMMON_OBJS) $(ALLOC_OBJ) $(LIBACE)
 	@mkdir -p $$(dir $$@)
 	@echo "  LINK  $$@"
-	$(Q)$(CXX) $(LDFLAGS) -o $$@ $$^ $(CPPUTEST_LIBS) $(LDLIBS)
+	$(Q)$(CXX) $(LDFLAGS) -o $$@ $$^ $(CPPUTEST_LIBS) $(TEST_LDLIBS_$(1)) $(LDLIBS)
 endef
 $(foreach s,$(TEST_SUITES),$(eval $(call suite_rule,$(s))))
 
 $(OUT)/bench/%: $(OUT)/obj/test/bench/%.o $(BENCH_COMMON_OBJS) $(ALLOC_OBJ) $(LIBACE)
 	@mkdir -p $(dir $@)
 	@echo "  LINK  $@"
-	$(Q)$(CXX) $(LDFLAGS) -o $@ $^ $(LDLIBS)
+	$(Q)$(CXX) $(LDFLAGS) -o $@ $^ $(BENCH_LDLIBS_$*) $(LDLIBS)
 
 test: $(TEST_BINS) $(ACE_BIN)
 	@EMU="$(EMU)" scripts/run-tests $(TEST_BINS)

@@ -27,26 +27,37 @@ inline void count_allocation() noexcept {
   ++t_allocations;
   g_allocations.fetch_add(1, std::memory_order_relaxed);
 }
-inline void count_free() noexcept { ++t_frees; }
+inline void count_free() noexcept {
+  ++t_frees;
+}
 
 }  // namespace
 
 namespace ace::alloc {
-std::uint64_t thread_allocations() noexcept { return t_allocations; }
-std::uint64_t thread_frees() noexcept { return t_frees; }
+std::uint64_t thread_allocations() noexcept {
+  return t_allocations;
+}
+std::uint64_t thread_frees() noexcept {
+  return t_frees;
+}
 std::uint64_t process_allocations() noexcept {
   return g_allocations.load(std::memory_order_relaxed);
 }
-bool guard_active() noexcept { return g_active.load(std::memory_order_relaxed); }
+bool guard_active() noexcept {
+  return g_active.load(std::memory_order_relaxed);
+}
 }  // namespace ace::alloc
 
 #if ACE_ALLOC_VIA_SANITIZER_HOOKS
 
-extern "C" int __sanitizer_install_malloc_and_free_hooks(
-    void (*malloc_hook)(const volatile void*, std::size_t), void (*free_hook)(const volatile void*));
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*,
+                                                                             std::size_t),
+                                                         void (*free_hook)(const volatile void*));
 
 namespace {
-void on_malloc(const volatile void*, std::size_t) { count_allocation(); }
+void on_malloc(const volatile void*, std::size_t) {
+  count_allocation();
+}
 void on_free(const volatile void* p) {
   if (p != nullptr) count_free();
 }

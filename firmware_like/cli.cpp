@@ -55,7 +55,9 @@ Status Args::parse(int argc, char** argv, int first, std::span<const Option> opt
   return Status::ok();
 }
 
-bool Args::has(const std::string& name) const { return values_.count(name) != 0; }
+bool Args::has(const std::string& name) const {
+  return values_.count(name) != 0;
+}
 
 std::string Args::get(const std::string& name) const {
   if (auto it = values_.find(name); it != values_.end()) return it->second;

@@ -9,7 +9,7 @@
 namespace {
 
 constexpr ace::cmd::Command kCommands[] = {
-    {"run", "run the teleoperation pipeline (default: the simulated rig)", ace::cmd::run},
+    {"run", "run the pipeline executive on the built-in demo rig", ace::cmd::run},
 };
 
 void print_usage() {

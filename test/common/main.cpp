@@ -2,4 +2,6 @@
 
 #include <CppUTest/CommandLineTestRunner.h>
 
-int main(int argc, char** argv) { return CommandLineTestRunner::RunAllTests(argc, argv); }
+int main(int argc, char** argv) {
+  return CommandLineTestRunner::RunAllTests(argc, argv);
+}

@@ -8,7 +8,9 @@
 
 TEST_GROUP(AllocGuard){};
 
-TEST(AllocGuard, IsActiveInTestBinaries) { CHECK_TRUE(ace::alloc::guard_active()); }
+TEST(AllocGuard, IsActiveInTestBinaries) {
+  CHECK_TRUE(ace::alloc::guard_active());
+}
 
 TEST(AllocGuard, CatchesOperatorNew) {
   ace::alloc::Scope scope;

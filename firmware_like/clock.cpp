@@ -1,0 +1,23 @@
+#include "firmware_like/clock.hpp"
+
+#include <cerrno>
+#include <ctime>
+
+namespace ace {
+
+Nanos monotonic_now() noexcept {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<Nanos>(ts.tv_sec) * kNanosPerSecond + ts.tv_nsec;
+}
+
+void MonotonicClock::sleep_until(Nanos deadline) noexcept {
+  timespec ts{};
+  ts.tv_sec = static_cast<time_t>(deadline / kNanosPerSecond);
+  ts.tv_nsec = static_cast<long>(deadline % kNanosPerSecond);
+  // Signals interrupt the sleep with EINTR; the absolute deadline makes a retry exact.
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+  }
+}
+
+}  // namespace ace
