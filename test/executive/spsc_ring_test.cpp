@@ -84,7 +84,10 @@ TEST(SpscRing, TwoThreadsTenMillionItemsNoneLostOrderKept) {
     std::uint64_t expect = 0;
     Item item{};
     while (expect < kItems) {
-      if (!ring.try_pop(item)) continue;
+      if (!ring.try_pop(item)) {
+        std::this_thread::yield();  // a loaded machine may have descheduled the producer
+        continue;
+      }
       if (item.seq != expect || item.check != item.seq * kMul) {
         consumer_ok = false;
         break;
@@ -95,7 +98,11 @@ TEST(SpscRing, TwoThreadsTenMillionItemsNoneLostOrderKept) {
   });
   for (std::uint64_t i = 0; i < kItems;) {
     // Retrying on full keeps every item: the test checks the ring, not the drop policy.
-    if (ring.try_push(Item{i, i * kMul})) ++i;
+    if (ring.try_push(Item{i, i * kMul})) {
+      ++i;
+    } else {
+      std::this_thread::yield();
+    }
     if (!consumer_ok.load(std::memory_order_relaxed)) break;
   }
   consumer.join();
