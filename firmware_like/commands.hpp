@@ -10,5 +10,6 @@ struct Command {
 };
 
 int run(int argc, char** argv, int first);
+int emu(int argc, char** argv, int first);
 
 }  // namespace ace::cmd

@@ -17,7 +17,6 @@
 
 namespace ace::bench {
 
-
 namespace detail {
 
 inline std::string quoted(const std::string& s) {
@@ -63,7 +62,7 @@ inline void write_line(const std::string& line) {
 }
 
 inline std::string head(const std::string& bench, const std::string& metric, double value,
-                 const std::string& unit) {
+                        const std::string& unit) {
   return "{\"bench\":" + quoted(bench) + ",\"metric\":" + quoted(metric) +
          ",\"value\":" + number(value) + ",\"unit\":" + quoted(unit);
 }
@@ -71,14 +70,14 @@ inline std::string head(const std::string& bench, const std::string& metric, dou
 }  // namespace detail
 
 inline void emit(const std::string& bench, const std::string& metric, double value,
-          const std::string& unit) {
+                 const std::string& unit) {
   detail::write_line(detail::head(bench, metric, value, unit) + "}");
 }
 
 inline void emit(const std::string& bench, const std::string& metric, double value,
-          const std::string& unit, double baseline, double ratio) {
-  detail::write_line(detail::head(bench, metric, value, unit) + ",\"baseline\":" + detail::number(baseline) +
-             ",\"ratio\":" + detail::number(ratio) + "}");
+                 const std::string& unit, double baseline, double ratio) {
+  detail::write_line(detail::head(bench, metric, value, unit) + ",\"baseline\":" +
+                     detail::number(baseline) + ",\"ratio\":" + detail::number(ratio) + "}");
 }
 
 inline double median(std::vector<double> values) {
@@ -87,7 +86,8 @@ inline double median(std::vector<double> values) {
   std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid), values.end());
   const double upper = values[mid];
   if (values.size() % 2 == 1) return upper;
-  const double lower = *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid));
+  const double lower =
+      *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid));
   return 0.5 * (lower + upper);
 }
 

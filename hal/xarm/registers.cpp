@@ -1,0 +1,31 @@
+#include "hal/xarm/registers.hpp"
+
+namespace ace::xarm {
+
+const char* register_name(std::uint8_t reg) noexcept {
+  switch (static_cast<Register>(reg)) {
+    case Register::GetVersion:
+      return "get_version";
+    case Register::MotionEnable:
+      return "motion_enable";
+    case Register::SetState:
+      return "set_state";
+    case Register::GetState:
+      return "get_state";
+    case Register::GetError:
+      return "get_error";
+    case Register::CleanError:
+      return "clean_error";
+    case Register::CleanWarning:
+      return "clean_warning";
+    case Register::SetMode:
+      return "set_mode";
+    case Register::ServoJoint:
+      return "servo_j";
+    case Register::GetJointPos:
+      return "get_joint_pos";
+  }
+  return "unknown";
+}
+
+}  // namespace ace::xarm
