@@ -1,0 +1,2 @@
+# Calibration files are YAML (yaml-cpp).
+LIB_PKGS += yaml-cpp
