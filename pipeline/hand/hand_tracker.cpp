@@ -1,0 +1,129 @@
+#include "pipeline/hand/hand_tracker.hpp"
+
+#include "pipeline/hand/hand_roi.hpp"
+#include "pipeline/hand/roi_warp.hpp"
+
+namespace ace::hand {
+namespace {
+
+Status check_input(const Interpreter& it, int size, const std::string& file) {
+  const auto& t = it.input_tensor(0);
+  const std::vector<int> want = {1, size, size, 3};
+  if (it.input_count() != 1 || t.shape != want) {
+    return Status::error(file + ": expected one input of shape [1," + std::to_string(size) + "," +
+                         std::to_string(size) + ",3]");
+  }
+  return Status::ok();
+}
+
+Status find(const Interpreter& it, const char* name, std::size_t size, const std::string& file,
+            int& index) {
+  index = it.find_output(name);
+  if (index < 0) return Status::error(file + ": no output called " + name);
+  if (it.output(static_cast<std::size_t>(index)).size() != size) {
+    return Status::error(file + ": output " + name + " has " +
+                         std::to_string(it.output(static_cast<std::size_t>(index)).size()) +
+                         " values, expected " + std::to_string(size));
+  }
+  return Status::ok();
+}
+
+}  // namespace
+
+Status HandTracker::configure(const std::string& model_dir, ModelVariant variant, HandSide side,
+                              HandTrackerOptions options) {
+  configured_ = false;
+  tracking_ = false;
+  if (!(options.min_detection >= 0 && options.min_detection <= 1) ||
+      !(options.min_tracking >= 0 && options.min_tracking <= 1)) {
+    return Status::error("hand tracker: confidences must lie in [0, 1]");
+  }
+  const std::string suffix = variant == ModelVariant::kFull ? "_full.tflite" : "_lite.tflite";
+  const std::string palm_file = model_dir + "/palm_detection" + suffix;
+  const std::string lm_file = model_dir + "/hand_landmark" + suffix;
+  InterpreterOptions io;
+  io.threads = options.threads;
+  if (Status s = palm_.load(palm_file, io); !s) return std::move(s).context("hand tracker");
+  if (Status s = landmark_.load(lm_file, io); !s) return std::move(s).context("hand tracker");
+  Status checks[] = {
+      check_input(palm_, kPalmInputSize, palm_file),
+      check_input(landmark_, kLandmarkInputSize, lm_file),
+      find(palm_, "Identity", kPalmAnchorCount * kPalmValuesPerAnchor, palm_file,
+           palm_regressors_),
+      find(palm_, "Identity_1", kPalmAnchorCount, palm_file, palm_scores_),
+      find(landmark_, "Identity", 3 * kHandLandmarks, lm_file, lm_screen_),
+      find(landmark_, "Identity_1", 1, lm_file, lm_presence_),
+      find(landmark_, "Identity_2", 1, lm_file, lm_handedness_),
+      find(landmark_, "Identity_3", 3 * kHandLandmarks, lm_file, lm_world_),
+  };
+  for (Status& s : checks) {
+    if (!s) return std::move(s).context("hand tracker");
+  }
+  decoder_.set_options(PalmDecoderOptions{options.min_detection, 0.3f});
+  side_ = side;
+  options_ = options;
+  configured_ = true;
+  return Status::ok();
+}
+
+bool HandTracker::detect(const RgbImageView& image, HandResult& result) {
+  result.ran_detection = true;
+  const RotatedRect whole = whole_image_square(image.width, image.height);
+  if (!warp_to_tensor(image, whole, kPalmInputSize, Border::kZero, palm_.input())) return false;
+  if (palm_.invoke() != InvokeStatus::kOk) return false;
+  const auto regressors = palm_.output(static_cast<std::size_t>(palm_regressors_));
+  const auto scores = palm_.output(static_cast<std::size_t>(palm_scores_));
+  if (decoder_.decode(regressors, scores) == 0) return true;
+  PalmDetection best = decoder_.detections()[0];
+  remove_letterbox(square_letterbox(image.width, image.height), best);
+  result.palm_score = best.score;
+  next_roi_ = roi_from_palm(best, image.width, image.height);
+  return true;
+}
+
+bool HandTracker::process(const RgbImageView& image, Nanos capture_stamp, HandResult& result) {
+  result = HandResult{};
+  result.capture_stamp = capture_stamp;
+  if (!configured_ || !image.valid()) return false;
+  if (!tracking_) {
+    if (!detect(image, result)) return false;
+    if (result.palm_score == 0) return true;
+  }
+  const RotatedRect roi = next_roi_;
+  if (!warp_to_tensor(image, roi, kLandmarkInputSize, Border::kReplicate, landmark_.input())) {
+    return false;
+  }
+  if (landmark_.invoke() != InvokeStatus::kOk) {
+    tracking_ = false;
+    return false;
+  }
+  result.roi = roi;
+  result.presence = landmark_.output(static_cast<std::size_t>(lm_presence_))[0];
+  result.handedness = landmark_.output(static_cast<std::size_t>(lm_handedness_))[0];
+  if (!(result.presence >= options_.min_tracking)) {
+    tracking_ = false;
+    return true;
+  }
+  result.hand_present = true;
+  project_landmarks(landmark_.output(static_cast<std::size_t>(lm_screen_)), roi, result.image);
+  rotate_world_landmarks(landmark_.output(static_cast<std::size_t>(lm_world_)), roi.rotation,
+                         result.world);
+  for (std::size_t i = 0; i < kHandLandmarks; ++i) {
+    xy_[2 * i] = result.image[i].x;
+    xy_[2 * i + 1] = result.image[i].y;
+  }
+  next_roi_ = roi_from_landmarks(xy_);
+  tracking_ = true;
+  // Without mirroring MediaPipe's label is the opposite of the physical side.
+  const HandLabel physical_label =
+      side_ == HandSide::kRight ? HandLabel::kRight : HandLabel::kLeft;
+  const HandLabel wanted =
+      options_.mirrored_image
+          ? physical_label
+          : (physical_label == HandLabel::kRight ? HandLabel::kLeft : HandLabel::kRight);
+  result.side_matches = label_from_handedness(result.handedness) == wanted;
+  result.wrist_valid = wrist_frame_keypoints(result.world, side_, result.wrist);
+  return true;
+}
+
+}  // namespace ace::hand
