@@ -1,0 +1,94 @@
+#include "pipeline/retarget/hand_kinematics.hpp"
+
+#include <cmath>
+
+namespace ace::retarget {
+
+Status HandKinematics::build(const kinematics::ModelSpec& spec,
+                             const std::vector<std::string>& frames,
+                             const std::vector<std::string>& joints) {
+  const std::string context = "hand model '" + spec.name + "'";
+  if (joints.empty() || joints.size() > static_cast<std::size_t>(kMaxHandJoints)) {
+    return Status::error(context + ": between 1 and " + std::to_string(kMaxHandJoints) +
+                         " optimised joints are supported, got " + std::to_string(joints.size()));
+  }
+  if (frames.empty() || frames.size() > static_cast<std::size_t>(kMaxHandPoints)) {
+    return Status::error(context + ": between 1 and " + std::to_string(kMaxHandPoints) +
+                         " frames are supported, got " + std::to_string(frames.size()));
+  }
+  dof_ = static_cast<int>(joints.size());
+  point_count_ = static_cast<int>(frames.size());
+  lower_ = HandConfig::Constant(dof_, -INFINITY);
+  upper_ = HandConfig::Constant(dof_, INFINITY);
+  std::vector<bool> seen(joints.size(), false);
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    for (std::size_t k = 0; k < j; ++k) {
+      if (joints[k] == joints[j]) {
+        return Status::error(context + ": joint '" + joints[j] + "' is listed twice");
+      }
+    }
+    joint_names_[j] = joints[j];
+  }
+  for (std::size_t p = 0; p < frames.size(); ++p) {
+    Point& point = points_[p];
+    kinematics::BuildOptions options;
+    options.tip = frames[p];
+    if (Status s = point.model.build(spec, options); !s) return s;
+    if (point.model.tip_name() != frames[p]) {
+      return Status::error(context + ": no frame (tip) named '" + frames[p] + "'");
+    }
+    for (int v = 0; v < point.model.dof(); ++v) {
+      int global = -1;
+      for (int j = 0; j < dof_; ++j) {
+        if (joint_names_[static_cast<std::size_t>(j)] == point.model.variable_name(v)) global = j;
+      }
+      if (global < 0) {
+        return Status::error(context + ": joint '" + point.model.variable_name(v) +
+                             "' moves frame '" + frames[p] +
+                             "' but is not an optimised joint (mimic joints are not listed; "
+                             "their leaders are)");
+      }
+      point.global[static_cast<std::size_t>(v)] = global;
+      lower_[global] = point.model.lower()[v];
+      upper_[global] = point.model.upper()[v];
+      seen[static_cast<std::size_t>(global)] = true;
+    }
+    point.q_local = ChainModel::Config::Zero(point.model.dof());
+    point.jacobian = ChainModel::Jacobian::Zero(6, point.model.dof());
+  }
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    if (!seen[j]) {
+      return Status::error(context + ": joint '" + joints[j] + "' moves none of the frames");
+    }
+    if (!std::isfinite(lower_[static_cast<int>(j)]) || !std::isfinite(upper_[static_cast<int>(j)])) {
+      return Status::error(context + ": joint '" + joints[j] + "' needs finite limits");
+    }
+  }
+  return Status::ok();
+}
+
+bool HandKinematics::evaluate(const HandConfig& q, Eigen::Vector3d* positions,
+                              PointJacobian* jacobians) {
+  if (q.size() != dof_ || !q.allFinite()) return false;
+  for (int p = 0; p < point_count_; ++p) {
+    Point& point = points_[static_cast<std::size_t>(p)];
+    const int n = point.model.dof();
+    for (int v = 0; v < n; ++v) point.q_local[v] = q[point.global[static_cast<std::size_t>(v)]];
+    if (jacobians == nullptr) {
+      if (!kinematics::forward_kinematics(point.model, point.data, point.q_local)) return false;
+    } else {
+      if (!kinematics::jacobian(point.model, point.data, point.q_local, point.jacobian)) {
+        return false;
+      }
+      PointJacobian& out = jacobians[p];
+      out.setZero(3, dof_);
+      for (int v = 0; v < n; ++v) {
+        out.col(point.global[static_cast<std::size_t>(v)]) += point.jacobian.col(v).head<3>();
+      }
+    }
+    positions[p] = point.data.tip_position;
+  }
+  return true;
+}
+
+}  // namespace ace::retarget

@@ -1,0 +1,108 @@
+#pragma once
+// Vector retargeting: robot hand joint positions whose palm-to-fingertip vectors match the
+// human hand's, scaled.
+//
+//   E(q) = (1/N) sum_i huber_delta(|r_i(q) - s v_i|) + lambda |q - q_prev|^2
+//
+// r_i(q) = p_task_i(q) - p_origin_i(q) from the hand's forward kinematics, v_i the same vector
+// between two human keypoints (wrist frame), s the hand's scale, huber_delta(d) = d^2/(2 delta)
+// below delta and d - delta/2 above, q_prev the previous frame's solution. The smoothness term
+// is part of both the value and the gradient. q holds the optimised (actuated) joints only,
+// inside box limits; mimic joints follow inside the kinematics.
+//
+// Solver: projected Levenberg-Marquardt on the Huber terms' reweighted Gauss-Newton model
+// (weights h'(d)/d, which majorise the Huber loss), with the bound-active joints frozen per
+// iteration, steps clipped to the box and accepted only on decrease. Iteration and time caps;
+// everything after configure() is allocation-free.
+
+#include "firmware_like/status.hpp"
+#include "pipeline/hand/hand_landmarks.hpp"
+#include "pipeline/kinematics/spec.hpp"
+#include "pipeline/retarget/hand_kinematics.hpp"
+#include "pipeline/retarget/retarget_config.hpp"
+
+#include <Eigen/Dense>
+
+#include <array>
+#include <cstdint>
+
+namespace ace::retarget {
+
+inline constexpr int kMaxVectors = 12;
+
+enum class StopReason : std::uint8_t {
+  kConverged,      // step or projected gradient below tolerance
+  kNoDecrease,     // no damped step decreases E any more (at the optimum to rounding)
+  kIterationCap,   // max_iterations reached
+  kTimeCap,        // time_budget_us reached
+  kInvalidInput,   // non-finite keypoints or start; the output is the previous solution
+};
+
+struct SolveStats {
+  int iterations = 0;
+  int evaluations = 0;
+  double objective = 0.0;
+  StopReason stop = StopReason::kConverged;
+};
+
+class VectorRetargeter {
+ public:
+  // Loads config.model_file (ace-model/1).
+  Status configure(const RetargetConfig& config);
+  Status configure(const kinematics::ModelSpec& spec, const RetargetConfig& config);
+
+  // One frame: targets from 21 wrist-frame keypoints, solved warm from the previous solution
+  // (the first frame after configure() or reset() starts at mid-range). q_out: dof() values,
+  // target_joints order. False (q_out = previous solution) on non-finite input.
+  bool retarget(const hand::HandPoints& keypoints, HandConfig& q_out);
+  void reset();
+
+  // Building blocks, exposed for tests and for running other solvers on the same objective.
+  bool set_targets(const hand::HandPoints& keypoints);  // s * (kp[task] - kp[origin])
+  void set_target(int vector, const Eigen::Vector3d& target) {
+    targets_[static_cast<std::size_t>(vector)] = target;
+  }
+  const Eigen::Vector3d& target(int vector) const {
+    return targets_[static_cast<std::size_t>(vector)];
+  }
+  // E(q) and optionally its gradient. NaN when q is invalid.
+  double objective(const HandConfig& q, const HandConfig& q_prev, HandConfig* gradient);
+  // Minimises E from q_start (clipped to the box) with smoothness anchor q_prev.
+  bool solve(const HandConfig& q_start, const HandConfig& q_prev, HandConfig& q_out);
+
+  int dof() const { return kinematics_.dof(); }
+  int vector_count() const { return vector_count_; }
+  const HandConfig& lower() const { return kinematics_.lower(); }
+  const HandConfig& upper() const { return kinematics_.upper(); }
+  const std::string& joint_name(int j) const { return kinematics_.joint_name(j); }
+  const RetargetConfig& config() const { return config_; }
+  const SolveStats& last_stats() const { return stats_; }
+  HandKinematics& kinematics() { return kinematics_; }
+
+ private:
+  // Residuals and Jacobians at one iterate.
+  struct Terms {
+    std::array<Eigen::Vector3d, kMaxVectors> residual{};
+    std::array<double, kMaxVectors> weight{};  // h'(d)/d
+    std::array<PointJacobian, kMaxVectors> jacobian{};
+    double value = 0.0;
+  };
+  bool evaluate(const HandConfig& q, const HandConfig& q_prev, bool with_jacobian, Terms& t);
+
+  RetargetConfig config_;
+  HandKinematics kinematics_;
+  int vector_count_ = 0;
+  std::array<int, kMaxVectors> origin_point_{};
+  std::array<int, kMaxVectors> task_point_{};
+  std::array<int, kMaxVectors> human_origin_{};
+  std::array<int, kMaxVectors> human_task_{};
+  std::array<Eigen::Vector3d, kMaxVectors> targets_{};
+  std::array<Eigen::Vector3d, kMaxHandPoints> positions_{};
+  std::array<PointJacobian, kMaxHandPoints> point_jacobians_{};
+  std::array<Terms, 2> terms_{};
+  HandConfig q_prev_;
+  bool have_prev_ = false;
+  SolveStats stats_;
+};
+
+}  // namespace ace::retarget
