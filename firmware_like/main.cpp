@@ -11,7 +11,7 @@ namespace {
 constexpr ace::cmd::Command kCommands[] = {
     {"run", "run the pipeline executive on the built-in demo rig", ace::cmd::run},
     {"calib", "calibrate the exoskeleton (ace calib exo)", ace::cmd::calib},
-    {"emu", "emulate a device on a pty (dxl: the exoskeleton's servo bus)", ace::cmd::emu},
+    {"emu", "emulate a device: servo bus, robots, hand (ace emu --help)", ace::cmd::emu},
 };
 
 void print_usage() {
