@@ -1,0 +1,48 @@
+#pragma once
+// What one episode records and the metadata stored with it.
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "firmware_like/clock.hpp"
+
+namespace ace::recorder {
+
+struct CameraSpec {
+  std::string name;  // dataset name under /observations/images/
+  std::size_t width = 640;
+  std::size_t height = 480;
+};
+
+struct EpisodeMetadata {
+  std::string platform;     // e.g. "xarm7_ability"
+  std::string config_hash;  // hash of the configuration the run used
+  std::string calibration;  // calibration identifier or its serialized form
+  std::string operator_name;
+  std::string task;
+  std::string software_version;
+};
+
+// Called by the writer before each dataset write with the byte count; returning an errno
+// value (e.g. ENOSPC) makes that write fail as the file system would. Tests inject faults here.
+using WriteFaultHook = std::function<int(std::size_t bytes)>;
+
+struct EpisodeConfig {
+  std::string path;
+  bool overwrite = false;      // replace an existing file (otherwise refuse)
+  std::size_t qpos_dim = 7;    // N of /observations/qpos
+  std::size_t action_dim = 7;  // M of /action
+  std::size_t exo_dim = 0;     // joints of /ace/exo_joints; 0 records no exo stream
+  bool record_hand = false;    // /ace/hand_keypoints
+  std::vector<CameraSpec> cameras;
+  EpisodeMetadata metadata;
+  Nanos flush_interval = kNanosPerSecond;  // most data a crash can lose
+  WriteFaultHook fault_hook;
+};
+
+enum class Outcome : int { Unknown = 0, Success = 1, Failure = 2 };
+const char* to_string(Outcome o) noexcept;
+
+}  // namespace ace::recorder

@@ -1,0 +1,247 @@
+#include "pipeline/recorder/episode_inspect.hpp"
+
+#include <array>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+
+#include "pipeline/recorder/h5_lock.hpp"
+
+#if __has_include(<hdf5.h>)
+#include "pipeline/recorder/h5_attributes.hpp"
+#include "pipeline/recorder/h5_handle.hpp"
+#define ACE_RECORDER_HDF5 1
+#endif
+
+namespace ace::recorder {
+
+namespace {
+
+// HDF5 looks for its signature at 0 and at every power of two from 512 (after a user block).
+bool has_hdf5_signature(const std::string& path, std::uint64_t size) {
+  static constexpr unsigned char kSignature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
+  std::ifstream in(path, std::ios::binary);
+  for (std::uint64_t offset = 0; offset + 8 <= size; offset = offset == 0 ? 512 : offset * 2) {
+    unsigned char buf[8] = {};
+    in.seekg(static_cast<std::streamoff>(offset));
+    if (!in.read(reinterpret_cast<char*>(buf), 8)) return false;
+    if (std::memcmp(buf, kSignature, 8) == 0) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+#ifdef ACE_RECORDER_HDF5
+
+namespace {
+
+constexpr std::uint64_t kMaxTimestampRows = 1ull << 27;  // 37 h at 1 kHz
+
+struct Expected {
+  const char* path;
+  int rank;            // including the time axis
+  std::uint64_t last;  // required size of the last axis, 0 = any
+  H5T_class_t cls;
+};
+
+herr_t innermost_error(unsigned n, const H5E_error2_t* err, void* out) {
+  if (n == 0 && err->desc != nullptr) *static_cast<std::string*>(out) = err->desc;
+  return 0;
+}
+
+std::string hdf5_reason() {
+  std::string reason;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, innermost_error, &reason);
+  return reason;
+}
+
+std::string element_name(hid_t type) {
+  const H5T_class_t cls = H5Tget_class(type);
+  const std::size_t bits = H5Tget_size(type) * 8;
+  if (cls == H5T_FLOAT) return "float" + std::to_string(bits);
+  if (cls == H5T_INTEGER)
+    return (H5Tget_sign(type) == H5T_SGN_NONE ? "uint" : "int") + std::to_string(bits);
+  if (cls == H5T_STRING) return "string";
+  return "other";
+}
+
+bool link_exists(hid_t file, const std::string& path) {
+  // Each component must exist before the next is asked about.
+  std::size_t pos = 0;
+  while ((pos = path.find('/', pos + 1)) != std::string::npos) {
+    if (H5Lexists(file, path.substr(0, pos).c_str(), H5P_DEFAULT) <= 0) return false;
+  }
+  return H5Lexists(file, path.c_str(), H5P_DEFAULT) > 0;
+}
+
+// Opens a dataset and records its shape; nullopt-like empty shape when absent or unreadable.
+bool describe(hid_t file, const std::string& path, EpisodeReport& r, DatasetSummary& out,
+              H5T_class_t& cls) {
+  if (!link_exists(file, path)) return false;
+  H5Id ds(H5Dopen2(file, path.c_str(), H5P_DEFAULT));
+  if (!ds.valid()) {
+    r.errors.push_back(path + ": cannot open the dataset (" + hdf5_reason() + ")");
+    return false;
+  }
+  H5Id space(H5Dget_space(ds.get()));
+  H5Id type(H5Dget_type(ds.get()));
+  const int rank = space.valid() ? H5Sget_simple_extent_ndims(space.get()) : -1;
+  if (rank < 0 || rank > 8 || !type.valid()) {
+    r.errors.push_back(path + ": unreadable dataspace");
+    return false;
+  }
+  std::array<hsize_t, 8> dims{};
+  H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+  out.path = path;
+  out.shape.assign(dims.begin(), dims.begin() + rank);
+  out.element = element_name(type.get());
+  cls = H5Tget_class(type.get());
+  r.datasets.push_back(out);
+  return true;
+}
+
+void check_member(hid_t file, const Expected& e, std::uint64_t rows, bool required,
+                  EpisodeReport& r) {
+  DatasetSummary d;
+  H5T_class_t cls = H5T_NO_CLASS;
+  if (!describe(file, e.path, r, d, cls)) {
+    if (required) r.errors.push_back(std::string(e.path) + ": missing");
+    return;
+  }
+  if (static_cast<int>(d.shape.size()) != e.rank) {
+    r.errors.push_back(std::string(e.path) + ": rank " + std::to_string(d.shape.size()) +
+                       ", expected " + std::to_string(e.rank));
+    return;
+  }
+  if (e.last != 0 && d.shape.back() != e.last)
+    r.errors.push_back(std::string(e.path) + ": last axis is " + std::to_string(d.shape.back()) +
+                       ", expected " + std::to_string(e.last));
+  if (cls != e.cls) r.errors.push_back(std::string(e.path) + ": element type " + d.element);
+  if (d.shape[0] != rows)
+    r.errors.push_back(std::string(e.path) + ": " + std::to_string(d.shape[0]) +
+                       " rows but its timestamps have " + std::to_string(rows));
+}
+
+void check_stream(hid_t file, const std::string& name, EpisodeReport& r) {
+  const std::string stamps = "/timestamps/" + name;
+  DatasetSummary d;
+  H5T_class_t cls = H5T_NO_CLASS;
+  if (!describe(file, stamps, r, d, cls)) return;
+  StreamSummary s;
+  s.name = name;
+  if (d.shape.size() != 1 || cls != H5T_INTEGER) {
+    r.errors.push_back(stamps + ": must be a 1-D integer dataset (CLOCK_MONOTONIC ns)");
+    r.streams.push_back(s);
+    return;
+  }
+  s.rows = d.shape[0];
+  if (s.rows > kMaxTimestampRows) {
+    r.errors.push_back(stamps + ": implausibly long (" + std::to_string(s.rows) + " rows)");
+  } else if (s.rows > 0) {
+    std::vector<std::int64_t> t(s.rows);
+    H5Id ds(H5Dopen2(file, stamps.c_str(), H5P_DEFAULT));
+    if (H5Dread(ds.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, t.data()) < 0) {
+      r.errors.push_back(stamps + ": data unreadable (" + hdf5_reason() + ")");
+    } else {
+      for (std::size_t i = 1; i < t.size(); ++i) {
+        if (t[i] < t[i - 1]) {
+          r.errors.push_back(stamps + ": time goes backwards at row " + std::to_string(i));
+          break;
+        }
+      }
+      s.duration_s = static_cast<double>(t.back() - t.front()) * 1e-9;
+      if (s.duration_s > 0) s.rate_hz = static_cast<double>(s.rows - 1) / s.duration_s;
+    }
+  }
+  r.streams.push_back(s);
+
+  if (name == "control") {
+    check_member(file, {"/observations/qpos", 2, 0, H5T_FLOAT}, s.rows, true, r);
+    check_member(file, {"/action", 2, 0, H5T_FLOAT}, s.rows, true, r);
+    check_member(file, {"/ace/mode", 1, 0, H5T_INTEGER}, s.rows, false, r);
+    check_member(file, {"/ace/faults", 1, 0, H5T_INTEGER}, s.rows, false, r);
+  } else if (name == "exo") {
+    check_member(file, {"/ace/exo_joints", 2, 0, H5T_FLOAT}, s.rows, true, r);
+    check_member(file, {"/ace/wrist_pose", 2, 7, H5T_FLOAT}, s.rows, true, r);
+  } else if (name == "hand") {
+    check_member(file, {"/ace/hand_keypoints", 3, 3, H5T_FLOAT}, s.rows, true, r);
+  } else {
+    const std::string image = "/observations/images/" + name;
+    check_member(file, {image.c_str(), 4, 3, H5T_INTEGER}, s.rows, true, r);
+  }
+}
+
+herr_t collect_name(hid_t, const char* name, const H5L_info_t*, void* out) {
+  auto& names = *static_cast<std::vector<std::string>*>(out);
+  if (names.size() < 64) names.emplace_back(name);
+  return 0;
+}
+
+}  // namespace
+
+Status inspect_episode(const std::string& path, EpisodeReport& r) {
+  r = EpisodeReport{};
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    return Status::error("'" + path + "' does not exist or is not a regular file");
+  const std::uint64_t size = std::filesystem::file_size(path, ec);
+  if (ec || !has_hdf5_signature(path, size))
+    return Status::error("'" + path + "' is not an HDF5 file (no HDF5 signature)");
+
+  std::scoped_lock lock(hdf5_mutex());
+  silence_hdf5_errors();
+  H5Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (!file.valid())
+    return Status::error("'" + path + "' cannot be opened as HDF5 (" + hdf5_reason() +
+                         "); the file is truncated or damaged");
+  const hid_t f = file.get();
+
+  static const char* const kText[] = {
+      "format", "format_version",   "platform",   "config_hash", "calibration", "operator",
+      "task",   "software_version", "start_time", "outcome",     "complete"};
+  for (const char* name : kText) {
+    if (auto v = read_attribute_text(f, name)) {
+      r.attributes.emplace_back(name, *v);
+    } else if (std::strcmp(name, "complete") != 0) {
+      r.errors.push_back(std::string("attribute '") + name + "' is missing");
+    }
+  }
+  r.complete = read_int_attribute(f, "complete").value_or(0) == 1;
+  if (!r.complete)
+    r.errors.push_back(
+        "incomplete: the episode was never stopped cleanly (no 'complete' attribute); data "
+        "after the last flush may be missing");
+
+  std::vector<std::string> streams;
+  if (link_exists(f, "/timestamps")) {
+    H5Id group(H5Gopen2(f, "/timestamps", H5P_DEFAULT));
+    hsize_t index = 0;
+    if (!group.valid() ||
+        H5Literate(group.get(), H5_INDEX_NAME, H5_ITER_NATIVE, &index, collect_name, &streams) < 0)
+      r.errors.push_back("/timestamps: cannot list the streams (" + hdf5_reason() + ")");
+  }
+  bool has_control = false;
+  for (const auto& s : streams) has_control = has_control || s == "control";
+  if (!has_control) r.errors.push_back("/timestamps/control: missing");
+  for (const auto& s : streams) check_stream(f, s, r);
+  return Status::ok();
+}
+
+#else
+
+Status inspect_episode(const std::string& path, EpisodeReport& r) {
+  r = EpisodeReport{};
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    return Status::error("'" + path + "' does not exist or is not a regular file");
+  if (!has_hdf5_signature(path, std::filesystem::file_size(path, ec)))
+    return Status::error("'" + path + "' is not an HDF5 file (no HDF5 signature)");
+  return Status::error("this build has no HDF5 support (install libhdf5-dev and rebuild)");
+}
+
+#endif
+
+}  // namespace ace::recorder

@@ -1,0 +1,9 @@
+# Demonstration recording writes HDF5 through the C API of Debian's libhdf5-dev (serial build;
+# its pkg-config name is hdf5-serial, the plain `hdf5` alias is an update-alternatives link).
+# Cross builds and hosts without the library compile the recorder without it: opening or
+# inspecting an episode then fails with a clear message.
+ifeq ($(CROSS),)
+  ifneq ($(shell pkg-config --exists hdf5-serial && echo yes),)
+    LIB_PKGS += hdf5-serial
+  endif
+endif

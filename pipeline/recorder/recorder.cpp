@@ -1,0 +1,205 @@
+#include "pipeline/recorder/recorder.hpp"
+
+#include <filesystem>
+#include <vector>
+
+#include "pipeline/recorder/h5_lock.hpp"
+
+namespace ace::recorder {
+
+namespace {
+
+std::uint32_t enabled_streams(const EpisodeConfig& c) {
+  std::uint32_t mask = 1u << stream_index(Stream::Control);
+  if (c.exo_dim > 0) mask |= 1u << stream_index(Stream::Exo);
+  if (c.record_hand) mask |= 1u << stream_index(Stream::Hand);
+  for (std::size_t i = 0; i < c.cameras.size(); ++i) mask |= 1u << camera_stream(i);
+  return mask;
+}
+
+void count_written(StreamCounters& c) {
+  c.written.store(c.written.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+}
+
+}  // namespace
+
+Recorder::Recorder(RecorderOptions options)
+    : options_(options),
+      sink_(std::make_unique<RecordSink>()),
+      image_scratch_(std::make_unique<ImageRecord>()) {
+  if (options_.writer_thread) writer_ = std::thread([this] { writer_main(); });
+}
+
+Recorder::~Recorder() {
+  quit_.store(true, std::memory_order_release);
+  if (writer_.joinable()) writer_.join();
+  sink_->close();
+  std::scoped_lock lock(mutex_, hdf5_mutex());
+  // Leaving without stop(): the file keeps what was flushed and stays marked incomplete.
+  if (file_) (void)file_->flush();
+  file_.reset();
+}
+
+void Recorder::writer_main() {
+  MonotonicClock clock;
+  Nanos next = clock.now();
+  while (!quit_.load(std::memory_order_acquire)) {
+    service();
+    next += options_.poll_period;
+    const Nanos now = clock.now();
+    if (next < now) next = now;
+    clock.sleep_until(next);
+  }
+}
+
+void Recorder::service() {
+  std::scoped_lock lock(mutex_, hdf5_mutex());
+  if (!file_) return;
+  drain_locked(true);
+  if (!file_) return;
+  const Nanos now = monotonic_now();
+  if (now - last_flush_ >= config_.flush_interval) {
+    last_flush_ = now;
+    if (Status s = file_->flush(); !s) fail_locked(s);
+  }
+}
+
+void Recorder::drain_locked(bool keep) {
+  RecordSink& s = *sink_;
+  // Bounded per pass so that stop() and the image streams get their turn.
+  ControlRecord control;
+  for (std::size_t n = 0; n < kControlRing && s.control_ring().try_pop(control); ++n) {
+    if (!keep || !file_) continue;
+    if (Status st = file_->add(control); !st) return fail_locked(st);
+    count_written(s.counters(stream_index(Stream::Control)));
+  }
+  ExoRecord exo;
+  for (std::size_t n = 0; n < kExoRing && s.exo_ring().try_pop(exo); ++n) {
+    if (!keep || !file_) continue;
+    if (Status st = file_->add(exo); !st) return fail_locked(st);
+    count_written(s.counters(stream_index(Stream::Exo)));
+  }
+  HandRecord hand;
+  for (std::size_t n = 0; n < kHandRing && s.hand_ring().try_pop(hand); ++n) {
+    if (!keep || !file_) continue;
+    if (Status st = file_->add(hand); !st) return fail_locked(st);
+    count_written(s.counters(stream_index(Stream::Hand)));
+  }
+  for (std::size_t cam = 0; cam < kMaxCameras; ++cam) {
+    for (std::size_t n = 0; n < kImageRing && s.image_ring(cam).try_pop(*image_scratch_); ++n) {
+      if (!keep || !file_) continue;
+      if (Status st = file_->add_image(cam, *image_scratch_); !st) return fail_locked(st);
+      count_written(s.counters(camera_stream(cam)));
+    }
+  }
+}
+
+void Recorder::fail_locked(const Status& why) {
+  sink_->mark_failed();
+  failure_ = "recording stopped: " + why.message();
+  if (file_) file_->abandon();
+  file_.reset();
+  last_path_ = config_.path;
+}
+
+Status Recorder::start(const EpisodeConfig& config) {
+  sink_->close();
+  std::scoped_lock lock(mutex_, hdf5_mutex());
+  if (file_) return Status::error("an episode is already recording to '" + config_.path + "'");
+  drain_locked(false);  // leftovers of a failed episode
+  const Nanos now = monotonic_now();
+  std::unique_ptr<EpisodeFile> file;
+  if (Status s = EpisodeFile::create(config, now, file); !s) return s;
+  file_ = std::move(file);
+  config_ = config;
+  outcome_ = Outcome::Unknown;
+  failure_.clear();
+  last_flush_ = now;
+  sink_->clear_failed();
+  sink_->open(enabled_streams(config));
+  return Status::ok();
+}
+
+Status Recorder::stop() {
+  sink_->close();
+  std::scoped_lock lock(mutex_, hdf5_mutex());
+  if (!file_) {
+    if (!failure_.empty()) return Status::error(failure_);
+    return Status::error("no episode is recording");
+  }
+  // The rings hold at most one full pass each, and nothing new can arrive.
+  drain_locked(true);
+  if (!file_) return Status::error(failure_);
+  std::vector<EpisodeFile::StreamDrops> drops;
+  drops.push_back({"control", sink_->counts(stream_index(Stream::Control)).dropped});
+  if (config_.exo_dim > 0)
+    drops.push_back({"exo", sink_->counts(stream_index(Stream::Exo)).dropped});
+  if (config_.record_hand)
+    drops.push_back({"hand", sink_->counts(stream_index(Stream::Hand)).dropped});
+  for (std::size_t i = 0; i < config_.cameras.size(); ++i)
+    drops.push_back({config_.cameras[i].name, sink_->counts(camera_stream(i)).dropped});
+  Status s = file_->finish(outcome_, drops);
+  if (!s) {
+    fail_locked(s);
+    return Status::error(failure_);
+  }
+  file_.reset();
+  last_path_ = config_.path;
+  return Status::ok();
+}
+
+Status Recorder::discard() {
+  sink_->close();
+  std::scoped_lock lock(mutex_, hdf5_mutex());
+  drain_locked(false);
+  const bool had_file = file_ != nullptr;
+  if (file_) file_->abandon();
+  file_.reset();
+  const std::string path = had_file ? config_.path : last_path_;
+  if (path.empty()) return Status::error("no episode to discard");
+  std::error_code ec;
+  std::filesystem::remove(path, ec);
+  if (ec) return Status::error("cannot delete '" + path + "': " + ec.message());
+  last_path_.clear();
+  return Status::ok();
+}
+
+Status Recorder::mark(Outcome outcome) {
+  std::scoped_lock lock(mutex_, hdf5_mutex());
+  if (file_) {
+    outcome_ = outcome;
+    return Status::ok();
+  }
+  if (last_path_.empty()) return Status::error("no episode to mark");
+  return set_outcome(last_path_, outcome);
+}
+
+Status Recorder::flush_now() {
+  std::scoped_lock lock(mutex_, hdf5_mutex());
+  if (!file_) return Status::error("no episode is recording");
+  drain_locked(true);
+  if (!file_) return Status::error(failure_);
+  last_flush_ = monotonic_now();
+  if (Status s = file_->flush(); !s) {
+    fail_locked(s);
+    return Status::error(failure_);
+  }
+  return Status::ok();
+}
+
+bool Recorder::active() const {
+  std::scoped_lock lock(mutex_);
+  return file_ != nullptr;
+}
+
+std::string Recorder::failure() const {
+  std::scoped_lock lock(mutex_);
+  return failure_;
+}
+
+std::string Recorder::last_path() const {
+  std::scoped_lock lock(mutex_);
+  return last_path_;
+}
+
+}  // namespace ace::recorder

@@ -1,0 +1,50 @@
+#pragma once
+// Fixed-size records the control loop hands to the recorder, one type per stream. Sizes are
+// compile-time maxima so that every ring slot is preallocated; the episode's actual widths
+// (joints, image size) are set per episode in RecorderConfig.
+
+#include <cstddef>
+#include <cstdint>
+
+#include "firmware_like/clock.hpp"
+
+namespace ace::recorder {
+
+constexpr std::size_t kMaxJoints = 32;
+constexpr std::size_t kMaxExoJoints = 16;
+constexpr std::size_t kHandKeypoints = 21;
+constexpr std::size_t kMaxCameras = 4;
+constexpr std::size_t kMaxImageWidth = 640;
+constexpr std::size_t kMaxImageHeight = 480;
+constexpr std::size_t kMaxImageBytes = kMaxImageWidth * kMaxImageHeight * 3;
+
+// Robot state and command of one control cycle: /observations/qpos, /action, /ace/mode,
+// /ace/faults and /timestamps/control.
+struct ControlRecord {
+  Nanos stamp_ns = 0;
+  double qpos[kMaxJoints] = {};
+  double action[kMaxJoints] = {};
+  std::uint64_t faults = 0;
+  std::uint8_t mode = 0;
+};
+
+// Exoskeleton reading and the wrist pose computed from it (xyz in metres, quaternion w x y z).
+struct ExoRecord {
+  Nanos stamp_ns = 0;
+  double exo_joints[kMaxExoJoints] = {};
+  double wrist_pose[7] = {};
+};
+
+// Hand keypoints in the wrist frame (metres).
+struct HandRecord {
+  Nanos stamp_ns = 0;
+  float keypoints[kHandKeypoints][3] = {};
+};
+
+// One RGB frame, row-major H x W x 3; only the first H*W*3 bytes are meaningful.
+struct ImageRecord {
+  Nanos stamp_ns = 0;
+  std::uint8_t rgb[kMaxImageBytes];
+};
+
+}  // namespace ace::recorder
