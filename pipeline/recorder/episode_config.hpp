@@ -37,6 +37,9 @@ struct EpisodeConfig {
   std::size_t exo_dim = 0;     // joints of /ace/exo_joints; 0 records no exo stream
   bool record_hand = false;    // /ace/hand_keypoints
   std::vector<CameraSpec> cameras;
+  // 0 stores raw H x W x 3 frames; 1..100 stores every frame as a JPEG of that quality
+  // (one variable-length uint8 row per frame, root attribute compress = 1, as ALOHA does).
+  int jpeg_quality = 0;
   EpisodeMetadata metadata;
   Nanos flush_interval = kNanosPerSecond;  // most data a crash can lose
   WriteFaultHook fault_hook;

@@ -9,6 +9,7 @@
 #if __has_include(<hdf5.h>)
 #include "pipeline/recorder/h5_attributes.hpp"
 #include "pipeline/recorder/h5_handle.hpp"
+#include "pipeline/recorder/jpeg_codec.hpp"
 #define ACE_RECORDER_HDF5 1
 #endif
 
@@ -123,18 +124,77 @@ struct Series {
   }
 };
 
+// Compressed frames: a 1-D dataset of variable-length uint8 rows, one encoded JPEG per frame
+// (h5py reads a row as a uint8 array that cv2.imdecode takes as it is).
+struct JpegSeries {
+  std::string path;
+  H5Id dataset;
+  H5Id type;
+  hsize_t rows = 0;
+  std::size_t width = 0, height = 0;
+  int quality = 90;
+  std::vector<std::uint8_t> encoded;
+
+  Status create(hid_t parent, const char* name, const CameraSpec& cam, int jpeg_quality) {
+    width = cam.width;
+    height = cam.height;
+    quality = jpeg_quality;
+    encoded.reserve(width * height * 3);
+    type = H5Id(H5Tvlen_create(H5T_NATIVE_UINT8));
+    hsize_t dims[1] = {0}, maxdims[1] = {H5S_UNLIMITED}, chunk[1] = {32};
+    H5Id space(H5Screate_simple(1, dims, maxdims));
+    H5Id props(H5Pcreate(H5P_DATASET_CREATE));
+    if (!type.valid() || !space.valid() || !props.valid() ||
+        H5Pset_chunk(props.get(), 1, chunk) < 0)
+      return Status::error("cannot describe dataset " + path);
+    dataset = H5Id(
+        H5Dcreate2(parent, name, type.get(), space.get(), H5P_DEFAULT, props.get(), H5P_DEFAULT));
+    if (!dataset.valid()) return Status::error("cannot create dataset " + path);
+    if (!write_string_attribute(dataset.get(), "encoding", "jpeg") ||
+        !write_int_attribute(dataset.get(), "width", static_cast<std::int64_t>(width)) ||
+        !write_int_attribute(dataset.get(), "height", static_cast<std::int64_t>(height)))
+      return Status::error("cannot describe the encoding of " + path);
+    return Status::ok();
+  }
+
+  Status push(const std::uint8_t* rgb, const WriteFaultHook& hook) {
+    if (Status s = encode_jpeg(rgb, width, height, quality, encoded); !s)
+      return std::move(s).context(path);
+    if (hook) {
+      if (const int err = hook(encoded.size()); err != 0)
+        return Status::error("writing " + path + " failed" + errno_text(err));
+    }
+    hsize_t dims[1] = {rows + 1}, start[1] = {rows}, count[1] = {1};
+    errno = 0;
+    if (H5Dset_extent(dataset.get(), dims) < 0)
+      return Status::error("extending " + path + " failed" + errno_text(errno));
+    H5Id file_space(H5Dget_space(dataset.get()));
+    H5Id mem_space(H5Screate_simple(1, count, nullptr));
+    if (!file_space.valid() || !mem_space.valid() ||
+        H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr) < 0)
+      return Status::error("selecting rows of " + path + " failed");
+    hvl_t row{encoded.size(), encoded.data()};
+    if (H5Dwrite(dataset.get(), type.get(), mem_space.get(), file_space.get(), H5P_DEFAULT, &row) <
+        0)
+      return Status::error("writing " + path + " failed" + errno_text(errno));
+    ++rows;
+    return Status::ok();
+  }
+};
+
 }  // namespace
 
 struct EpisodeFile::Impl {
   EpisodeConfig config;
   H5Id file;
-  Series qpos, action, mode, faults, control_t;
+  Series qpos, qvel, action, mode, faults, control_t;
   Series exo_joints, wrist_pose, exo_t;
   Series keypoints, hand_t;
   std::vector<Series> images, image_t;
+  std::vector<JpegSeries> jpeg_images;  // instead of `images` when config.jpeg_quality > 0
 
   std::vector<Series*> all() {
-    std::vector<Series*> out{&qpos, &action, &mode, &faults, &control_t};
+    std::vector<Series*> out{&qpos, &qvel, &action, &mode, &faults, &control_t};
     if (config.exo_dim > 0) out.insert(out.end(), {&exo_joints, &wrist_pose, &exo_t});
     if (config.record_hand) out.insert(out.end(), {&keypoints, &hand_t});
     for (auto& s : images) out.push_back(&s);
@@ -163,6 +223,10 @@ Status validate(const EpisodeConfig& c) {
     return Status::error("exo_dim must be at most " + std::to_string(kMaxExoJoints));
   if (c.cameras.size() > kMaxCameras)
     return Status::error("at most " + std::to_string(kMaxCameras) + " cameras");
+  if (c.jpeg_quality < 0 || c.jpeg_quality > 100)
+    return Status::error("jpeg_quality must be 0 (raw frames) or 1..100");
+  if (c.jpeg_quality > 0 && !c.cameras.empty() && !jpeg_available())
+    return Status::error("JPEG frames need OpenCV's image codecs, which this build lacks");
   for (const auto& cam : c.cameras) {
     if (cam.name.empty() || cam.name.find('/') != std::string::npos)
       return Status::error("camera name '" + cam.name + "' must be non-empty without '/'");
@@ -220,6 +284,9 @@ Status EpisodeFile::create(const EpisodeConfig& config, Nanos start_monotonic,
   Status s = add_series(m.qpos, obs.get(), "/observations", "qpos", H5T_NATIVE_DOUBLE,
                         {config.qpos_dim}, kControlChunk);
   if (s)
+    s = add_series(m.qvel, obs.get(), "/observations", "qvel", H5T_NATIVE_DOUBLE, {config.qpos_dim},
+                   kControlChunk);
+  if (s)
     s = add_series(m.action, f, "", "action", H5T_NATIVE_DOUBLE, {config.action_dim},
                    kControlChunk);
   if (s) s = add_series(m.mode, ace.get(), "/ace", "mode", H5T_NATIVE_UINT8, {}, kControlChunk);
@@ -244,12 +311,19 @@ Status EpisodeFile::create(const EpisodeConfig& config, Nanos start_monotonic,
       s = add_series(m.hand_t, stamps.get(), "/timestamps", "hand", H5T_NATIVE_INT64, {},
                      kHandChunk);
   }
-  m.images.resize(config.cameras.size());
+  const bool jpeg = config.jpeg_quality > 0;
+  m.images.resize(jpeg ? 0 : config.cameras.size());
+  m.jpeg_images.resize(jpeg ? config.cameras.size() : 0);
   m.image_t.resize(config.cameras.size());
   for (std::size_t i = 0; s && i < config.cameras.size(); ++i) {
     const CameraSpec& cam = config.cameras[i];
-    s = add_series(m.images[i], images.get(), "/observations/images", cam.name.c_str(),
-                   H5T_NATIVE_UINT8, {cam.height, cam.width, 3}, 1);
+    if (jpeg) {
+      m.jpeg_images[i].path = "/observations/images/" + cam.name;
+      s = m.jpeg_images[i].create(images.get(), cam.name.c_str(), cam, config.jpeg_quality);
+    } else {
+      s = add_series(m.images[i], images.get(), "/observations/images", cam.name.c_str(),
+                     H5T_NATIVE_UINT8, {cam.height, cam.width, 3}, 1);
+    }
     if (s)
       s = add_series(m.image_t[i], stamps.get(), "/timestamps", cam.name.c_str(), H5T_NATIVE_INT64,
                      {}, 32);
@@ -269,7 +343,7 @@ Status EpisodeFile::create(const EpisodeConfig& config, Nanos start_monotonic,
             write_int_attribute(f, "start_monotonic_ns", start_monotonic) &&
             write_string_attribute(f, "outcome", to_string(Outcome::Unknown)) &&
             // ACT/ALOHA loaders read these two.
-            write_int_attribute(f, "sim", 0) && write_int_attribute(f, "compress", 0);
+            write_int_attribute(f, "sim", 0) && write_int_attribute(f, "compress", jpeg ? 1 : 0);
   if (!ok) return Status::error("cannot write the attributes of '" + config.path + "'");
   out.reset(new EpisodeFile(std::move(impl)));
   return out->flush();
@@ -279,6 +353,7 @@ Status EpisodeFile::add(const ControlRecord& r) {
   Impl& m = *impl_;
   const auto& hook = m.config.fault_hook;
   Status s = m.qpos.push(r.qpos, hook);
+  if (s) s = m.qvel.push(r.qvel, hook);
   if (s) s = m.action.push(r.action, hook);
   if (s) s = m.mode.push(&r.mode, hook);
   if (s) s = m.faults.push(&r.faults, hook);
@@ -307,9 +382,10 @@ Status EpisodeFile::add(const HandRecord& r) {
 
 Status EpisodeFile::add_image(std::size_t camera, const ImageRecord& r) {
   Impl& m = *impl_;
-  if (camera >= m.images.size()) return Status::ok();
+  if (camera >= m.image_t.size()) return Status::ok();
   const auto& hook = m.config.fault_hook;
-  Status s = m.images[camera].push(r.rgb, hook);
+  Status s = m.jpeg_images.empty() ? m.images[camera].push(r.rgb, hook)
+                                   : m.jpeg_images[camera].push(r.rgb, hook);
   if (s) s = m.image_t[camera].push(&r.stamp_ns, hook);
   return s;
 }
@@ -349,6 +425,7 @@ Status EpisodeFile::finish(Outcome outcome, const std::vector<StreamDrops>& drop
 void EpisodeFile::abandon() noexcept {
   if (!impl_) return;
   for (Series* s : impl_->all()) s->dataset.reset();
+  for (JpegSeries& s : impl_->jpeg_images) s.dataset.reset();
   impl_->file.reset();
 }
 

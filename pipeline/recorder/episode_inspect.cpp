@@ -65,6 +65,10 @@ std::string element_name(hid_t type) {
   if (cls == H5T_INTEGER)
     return (H5Tget_sign(type) == H5T_SGN_NONE ? "uint" : "int") + std::to_string(bits);
   if (cls == H5T_STRING) return "string";
+  if (cls == H5T_VLEN) {
+    H5Id base(H5Tget_super(type));
+    return base.valid() ? "vlen " + element_name(base.get()) : "vlen";
+  }
   return "other";
 }
 
@@ -160,6 +164,7 @@ void check_stream(hid_t file, const std::string& name, EpisodeReport& r) {
 
   if (name == "control") {
     check_member(file, {"/observations/qpos", 2, 0, H5T_FLOAT}, s.rows, true, r);
+    check_member(file, {"/observations/qvel", 2, 0, H5T_FLOAT}, s.rows, true, r);
     check_member(file, {"/action", 2, 0, H5T_FLOAT}, s.rows, true, r);
     check_member(file, {"/ace/mode", 1, 0, H5T_INTEGER}, s.rows, false, r);
     check_member(file, {"/ace/faults", 1, 0, H5T_INTEGER}, s.rows, false, r);
@@ -170,7 +175,12 @@ void check_stream(hid_t file, const std::string& name, EpisodeReport& r) {
     check_member(file, {"/ace/hand_keypoints", 3, 3, H5T_FLOAT}, s.rows, true, r);
   } else {
     const std::string image = "/observations/images/" + name;
-    check_member(file, {image.c_str(), 4, 3, H5T_INTEGER}, s.rows, true, r);
+    // Raw frames are T x H x W x 3 uint8; JPEG frames one variable-length uint8 row each.
+    const bool jpeg = read_int_attribute(file, "compress").value_or(0) == 1;
+    if (jpeg)
+      check_member(file, {image.c_str(), 1, 0, H5T_VLEN}, s.rows, true, r);
+    else
+      check_member(file, {image.c_str(), 4, 3, H5T_INTEGER}, s.rows, true, r);
   }
 }
 

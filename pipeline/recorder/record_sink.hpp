@@ -15,7 +15,7 @@
 
 namespace ace::recorder {
 
-// Ring depths: 4 s of 1 kHz control, about half a second of 30 Hz frames (14 MB per camera).
+// Ring depths: 4 s of 1 kHz control, about half a second of 30 Hz frames (15 MB per camera).
 constexpr std::size_t kControlRing = 4096;
 constexpr std::size_t kExoRing = 1024;
 constexpr std::size_t kHandRing = 256;
@@ -56,11 +56,14 @@ class RecordSink {
   ControlRing& control_ring() noexcept { return *control_; }
   ExoRing& exo_ring() noexcept { return *exo_; }
   HandRing& hand_ring() noexcept { return *hand_; }
-  ImageRing& image_ring(std::size_t camera) noexcept { return *images_[camera]; }
+  // nullptr for a camera that no episode has enabled yet.
+  ImageRing* image_ring(std::size_t camera) noexcept { return images_[camera].get(); }
   StreamCounters& counters(std::size_t stream) noexcept { return counters_[stream]; }
 
   // Opens the gate for the enabled streams (bit i = stream i) after resetting their counters.
-  void open(std::uint32_t enabled_streams) noexcept;
+  // Allocates the ring of a camera enabled for the first time (about 15 MB each), so it is
+  // called with the gate closed, from episode control, never from the control loop.
+  void open(std::uint32_t enabled_streams);
   // Closes the gate and waits until no producer is inside an offer, so that after it returns
   // every accepted record is in a ring and no new one can arrive.
   void close() noexcept;
@@ -69,7 +72,7 @@ class RecordSink {
 
  private:
   template <class Ring, class Record>
-  bool push(std::size_t stream, Ring& ring, const Record& r) noexcept;
+  bool push(std::size_t stream, Ring* ring, const Record& r) noexcept;
 
   std::unique_ptr<ControlRing> control_;
   std::unique_ptr<ExoRing> exo_;

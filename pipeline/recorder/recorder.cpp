@@ -86,7 +86,9 @@ void Recorder::drain_locked(bool keep) {
     count_written(s.counters(stream_index(Stream::Hand)));
   }
   for (std::size_t cam = 0; cam < kMaxCameras; ++cam) {
-    for (std::size_t n = 0; n < kImageRing && s.image_ring(cam).try_pop(*image_scratch_); ++n) {
+    RecordSink::ImageRing* ring = s.image_ring(cam);
+    if (ring == nullptr) continue;
+    for (std::size_t n = 0; n < kImageRing && ring->try_pop(*image_scratch_); ++n) {
       if (!keep || !file_) continue;
       if (Status st = file_->add_image(cam, *image_scratch_); !st) return fail_locked(st);
       count_written(s.counters(camera_stream(cam)));
@@ -95,11 +97,20 @@ void Recorder::drain_locked(bool keep) {
 }
 
 void Recorder::fail_locked(const Status& why) {
+  {
+    std::scoped_lock info(info_mutex_);
+    failure_ = "recording stopped: " + why.message();
+    last_path_ = config_.path;
+  }
   sink_->mark_failed();
-  failure_ = "recording stopped: " + why.message();
   if (file_) file_->abandon();
   file_.reset();
-  last_path_ = config_.path;
+  active_.store(false, std::memory_order_release);
+}
+
+void Recorder::set_last_path(const std::string& path) {
+  std::scoped_lock info(info_mutex_);
+  last_path_ = path;
 }
 
 Status Recorder::start(const EpisodeConfig& config) {
@@ -113,7 +124,11 @@ Status Recorder::start(const EpisodeConfig& config) {
   file_ = std::move(file);
   config_ = config;
   outcome_ = Outcome::Unknown;
-  failure_.clear();
+  {
+    std::scoped_lock info(info_mutex_);
+    failure_.clear();
+  }
+  active_.store(true, std::memory_order_release);
   last_flush_ = now;
   sink_->clear_failed();
   sink_->open(enabled_streams(config));
@@ -124,12 +139,12 @@ Status Recorder::stop() {
   sink_->close();
   std::scoped_lock lock(mutex_, hdf5_mutex());
   if (!file_) {
-    if (!failure_.empty()) return Status::error(failure_);
+    if (std::string why = failure(); !why.empty()) return Status::error(why);
     return Status::error("no episode is recording");
   }
   // The rings hold at most one full pass each, and nothing new can arrive.
   drain_locked(true);
-  if (!file_) return Status::error(failure_);
+  if (!file_) return Status::error(failure());
   std::vector<EpisodeFile::StreamDrops> drops;
   drops.push_back({"control", sink_->counts(stream_index(Stream::Control)).dropped});
   if (config_.exo_dim > 0)
@@ -141,10 +156,11 @@ Status Recorder::stop() {
   Status s = file_->finish(outcome_, drops);
   if (!s) {
     fail_locked(s);
-    return Status::error(failure_);
+    return Status::error(failure());
   }
   file_.reset();
-  last_path_ = config_.path;
+  active_.store(false, std::memory_order_release);
+  set_last_path(config_.path);
   return Status::ok();
 }
 
@@ -155,12 +171,13 @@ Status Recorder::discard() {
   const bool had_file = file_ != nullptr;
   if (file_) file_->abandon();
   file_.reset();
-  const std::string path = had_file ? config_.path : last_path_;
+  active_.store(false, std::memory_order_release);
+  const std::string path = had_file ? config_.path : last_path();
   if (path.empty()) return Status::error("no episode to discard");
   std::error_code ec;
   std::filesystem::remove(path, ec);
   if (ec) return Status::error("cannot delete '" + path + "': " + ec.message());
-  last_path_.clear();
+  set_last_path({});
   return Status::ok();
 }
 
@@ -170,35 +187,31 @@ Status Recorder::mark(Outcome outcome) {
     outcome_ = outcome;
     return Status::ok();
   }
-  if (last_path_.empty()) return Status::error("no episode to mark");
-  return set_outcome(last_path_, outcome);
+  const std::string path = last_path();
+  if (path.empty()) return Status::error("no episode to mark");
+  return set_outcome(path, outcome);
 }
 
 Status Recorder::flush_now() {
   std::scoped_lock lock(mutex_, hdf5_mutex());
   if (!file_) return Status::error("no episode is recording");
   drain_locked(true);
-  if (!file_) return Status::error(failure_);
+  if (!file_) return Status::error(failure());
   last_flush_ = monotonic_now();
   if (Status s = file_->flush(); !s) {
     fail_locked(s);
-    return Status::error(failure_);
+    return Status::error(failure());
   }
   return Status::ok();
 }
 
-bool Recorder::active() const {
-  std::scoped_lock lock(mutex_);
-  return file_ != nullptr;
-}
-
 std::string Recorder::failure() const {
-  std::scoped_lock lock(mutex_);
+  std::scoped_lock info(info_mutex_);
   return failure_;
 }
 
 std::string Recorder::last_path() const {
-  std::scoped_lock lock(mutex_);
+  std::scoped_lock info(info_mutex_);
   return last_path_;
 }
 

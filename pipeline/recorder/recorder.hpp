@@ -50,7 +50,8 @@ class Recorder {
   // One writer pass: drain every ring, write, flush when the interval has passed.
   void service();
 
-  bool active() const;
+  // The queries below never wait for the writer.
+  bool active() const noexcept { return active_.load(std::memory_order_acquire); }
   bool failed() const noexcept { return sink_->failed(); }
   std::string failure() const;
   StreamCounts counts(std::size_t stream) const noexcept { return sink_->counts(stream); }
@@ -60,6 +61,7 @@ class Recorder {
   void writer_main();
   void drain_locked(bool keep);
   void fail_locked(const Status& why);
+  void set_last_path(const std::string& path);
 
   RecorderOptions options_;
   std::unique_ptr<RecordSink> sink_;
@@ -69,8 +71,10 @@ class Recorder {
   EpisodeConfig config_;
   Outcome outcome_ = Outcome::Unknown;
   Nanos last_flush_ = 0;
+  mutable std::mutex info_mutex_;  // failure_ and last_path_; never held across file I/O
   std::string failure_;
   std::string last_path_;
+  std::atomic<bool> active_{false};
   std::atomic<bool> quit_{false};
   std::thread writer_;
 };

@@ -18,11 +18,12 @@ constexpr std::size_t kMaxImageWidth = 640;
 constexpr std::size_t kMaxImageHeight = 480;
 constexpr std::size_t kMaxImageBytes = kMaxImageWidth * kMaxImageHeight * 3;
 
-// Robot state and command of one control cycle: /observations/qpos, /action, /ace/mode,
-// /ace/faults and /timestamps/control.
+// Robot state and command of one control cycle: /observations/qpos, /observations/qvel,
+// /action, /ace/mode, /ace/faults and /timestamps/control.
 struct ControlRecord {
   Nanos stamp_ns = 0;
   double qpos[kMaxJoints] = {};
+  double qvel[kMaxJoints] = {};  // zeros when the robot reports no velocities
   double action[kMaxJoints] = {};
   std::uint64_t faults = 0;
   std::uint8_t mode = 0;

@@ -21,6 +21,7 @@ ControlRecord control_row(int i) {
   ControlRecord r;
   r.stamp_ns = 1'000'000'000 + static_cast<ace::Nanos>(i) * 1'000'000;
   for (int j = 0; j < 3; ++j) r.qpos[j] = i + 0.25 * j;
+  for (int j = 0; j < 3; ++j) r.qvel[j] = 0.001 * i - j;
   for (int j = 0; j < 2; ++j) r.action[j] = -i - 0.5 * j;
   r.mode = static_cast<std::uint8_t>(i % 3);
   r.faults = static_cast<std::uint64_t>(i % 2) << 40;
@@ -68,6 +69,10 @@ TEST(RecorderLayout, EveryStreamLandsAtItsPathWithTheOfferedValues) {
   CHECK_EQUAL(static_cast<hsize_t>(kRows), qpos.shape[0]);
   CHECK_EQUAL(3u, qpos.shape[1]);
   DOUBLES_EQUAL(1234 + 0.5, qpos.values[1234 * 3 + 2], 0);
+  const auto qvel = read_doubles(path, "/observations/qvel");
+  CHECK_EQUAL(static_cast<hsize_t>(kRows), qvel.shape[0]);
+  CHECK_EQUAL(3u, qvel.shape[1]);
+  DOUBLES_EQUAL(0.001 * 2000 - 1, qvel.values[2000 * 3 + 1], 1e-12);
   const auto action = read_doubles(path, "/action");
   CHECK_EQUAL(static_cast<hsize_t>(kRows), action.shape[0]);
   CHECK_EQUAL(2u, action.shape[1]);

@@ -1,0 +1,43 @@
+#include "pipeline/recorder/jpeg_codec.hpp"
+
+#if __has_include(<opencv2/imgcodecs.hpp>)
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+namespace ace::recorder {
+
+bool jpeg_available() noexcept {
+  return true;
+}
+
+Status encode_jpeg(const std::uint8_t* rgb, std::size_t width, std::size_t height, int quality,
+                   std::vector<std::uint8_t>& out) {
+  // A header over the caller's bytes: no copy; imencode only reads it.
+  const cv::Mat frame(static_cast<int>(height), static_cast<int>(width), CV_8UC3,
+                      const_cast<std::uint8_t*>(rgb));
+  try {
+    if (!cv::imencode(".jpg", frame, out, {cv::IMWRITE_JPEG_QUALITY, quality}))
+      return Status::error("JPEG encoding failed");
+  } catch (const cv::Exception& e) {
+    return Status::error(std::string("JPEG encoding failed: ") + e.what());
+  }
+  return Status::ok();
+}
+
+}  // namespace ace::recorder
+
+#else
+
+namespace ace::recorder {
+
+bool jpeg_available() noexcept {
+  return false;
+}
+
+Status encode_jpeg(const std::uint8_t*, std::size_t, std::size_t, int, std::vector<std::uint8_t>&) {
+  return Status::error("this build has no OpenCV image codecs: JPEG frames are unavailable");
+}
+
+}  // namespace ace::recorder
+
+#endif
