@@ -8,6 +8,12 @@
 namespace ace::recorder {
 
 void silence_hdf5_errors() noexcept {
+  // After a failed write (full disk) HDF5 cannot close that file and keeps its objects; its own
+  // exit-time cleanup would then crash on them. Every file is closed here explicitly anyway,
+  // and an unclosed one ends like a killed process (docs/recording.md), so skip that cleanup.
+  // Only effective before the library's first use, hence at the first call of this function.
+  static const bool once = (H5dont_atexit(), true);
+  (void)once;
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
 }
 

@@ -35,7 +35,8 @@ class H5Id {
   hid_t id_ = -1;
 };
 
-// Turns off HDF5's own printing of error stacks: the recorder reports errors itself.
+// Turns off HDF5's own printing of error stacks (the recorder reports errors itself) and its
+// exit-time cleanup. Called before any other use of the library.
 void silence_hdf5_errors() noexcept;
 
 }  // namespace ace::recorder
