@@ -13,5 +13,6 @@ int run(int argc, char** argv, int first);
 int emu(int argc, char** argv, int first);
 int calib(int argc, char** argv, int first);
 int episode(int argc, char** argv, int first);
+int replay(int argc, char** argv, int first);
 
 }  // namespace ace::cmd

@@ -13,6 +13,7 @@ constexpr ace::cmd::Command kCommands[] = {
     {"calib", "calibrate the exoskeleton (ace calib exo)", ace::cmd::calib},
     {"emu", "emulate a device: servo bus, robots, hand (ace emu --help)", ace::cmd::emu},
     {"episode", "summarize or check a recorded episode file", ace::cmd::episode},
+    {"replay", "stream a recorded episode's actions to a robot", ace::cmd::replay},
 };
 
 void print_usage() {
