@@ -184,6 +184,12 @@ void check_stream(hid_t file, const std::string& name, EpisodeReport& r) {
   }
 }
 
+herr_t collect_attribute(hid_t, const char* name, const H5A_info_t*, void* out) {
+  auto& names = *static_cast<std::vector<std::string>*>(out);
+  if (names.size() < 256) names.emplace_back(name);
+  return 0;
+}
+
 herr_t collect_name(hid_t, const char* name, const H5L_info_t*, void* out) {
   auto& names = *static_cast<std::vector<std::string>*>(out);
   if (names.size() < 64) names.emplace_back(name);
@@ -209,15 +215,20 @@ Status inspect_episode(const std::string& path, EpisodeReport& r) {
                          "); the file is truncated or damaged");
   const hid_t f = file.get();
 
-  static const char* const kText[] = {
-      "format", "format_version",   "platform",   "config_hash", "calibration", "operator",
-      "task",   "software_version", "start_time", "outcome",     "complete"};
-  for (const char* name : kText) {
-    if (auto v = read_attribute_text(f, name)) {
-      r.attributes.emplace_back(name, *v);
-    } else if (std::strcmp(name, "complete") != 0) {
+  static const char* const kRequired[] = {
+      "format",   "format_version", "platform",         "config_hash", "calibration",
+      "operator", "task",           "software_version", "start_time",  "outcome"};
+  for (const char* name : kRequired) {
+    if (!read_attribute_text(f, name))
       r.errors.push_back(std::string("attribute '") + name + "' is missing");
-    }
+  }
+  std::vector<std::string> names;
+  hsize_t attr_index = 0;
+  H5Aiterate2(f, H5_INDEX_CRT_ORDER, H5_ITER_NATIVE, &attr_index, collect_attribute, &names);
+  if (names.empty())  // files without creation order tracking
+    H5Aiterate2(f, H5_INDEX_NAME, H5_ITER_NATIVE, &attr_index, collect_attribute, &names);
+  for (const auto& name : names) {
+    if (auto v = read_attribute_text(f, name.c_str())) r.attributes.emplace_back(name, *v);
   }
   r.complete = read_int_attribute(f, "complete").value_or(0) == 1;
   if (!r.complete)
