@@ -72,11 +72,18 @@ class RecordingStage final : public ace::Stage {
 
 struct Run {
   std::uint64_t frames_offered = 0;
+  std::string drops_by_stream;       // "control 0, exo 0, ..." for the log
   std::uint64_t frames_dropped = 0;  // over every stream
   double write_mb_s = 0;
   double max_period_us = 0;
   bool ok = false;
 };
+
+const char* stream_name(std::size_t i) {
+  static const char* const kNames[kStreamCount] = {"control", "exo",     "hand",   "camera0",
+                                                   "camera1", "camera2", "camera3"};
+  return kNames[i];
+}
 
 Run run(double seconds, bool record, int jpeg_quality, int fifo_priority,
         const std::string& folder) {
@@ -163,6 +170,9 @@ Run run(double seconds, bool record, int jpeg_quality, int fifo_priority,
     for (std::size_t i = 0; i < kStreamCount; ++i) {
       const StreamCounts c = recorder->counts(i);
       result.frames_dropped += c.dropped;
+      if (c.offered > 0)
+        result.drops_by_stream += std::string(result.drops_by_stream.empty() ? "" : ", ") +
+                                  stream_name(i) + " " + std::to_string(c.dropped);
       if (i >= stream_index(Stream::Camera0)) result.frames_offered += c.offered;
     }
     struct stat st {};
@@ -196,11 +206,10 @@ bool measure(double seconds, int repeats, int fifo_priority, const std::string& 
     out.jpeg_stall.push_back(jpeg.max_period_us);
     out.jpeg_dropped.push_back(static_cast<double>(jpeg.frames_dropped));
     out.jpeg_mb_s.push_back(jpeg.write_mb_s);
-    std::printf("recorder: %s run %d: %llu frames offered, dropped raw %llu / jpeg %llu\n",
+    std::printf("recorder: %s run %d: %llu camera frames offered; dropped raw (%s), jpeg (%s)\n",
                 fifo_priority > 0 ? "SCHED_FIFO" : "default", r,
-                static_cast<unsigned long long>(raw.frames_offered),
-                static_cast<unsigned long long>(raw.frames_dropped),
-                static_cast<unsigned long long>(jpeg.frames_dropped));
+                static_cast<unsigned long long>(raw.frames_offered), raw.drops_by_stream.c_str(),
+                jpeg.drops_by_stream.c_str());
   }
   return true;
 }
