@@ -116,8 +116,8 @@ int replay(int argc, char** argv, int first) {
       worst = std::max(worst, std::abs(snap.target[j] - last[j]));
     std::printf(
         "mock controller: %llu servo_j received, last target within %.2e rad of the "
-        "last recorded action\n",
-        static_cast<unsigned long long>(snap.servo_commands), worst);
+        "last recorded action, error code %u\n",
+        static_cast<unsigned long long>(snap.servo_commands), worst, snap.error_code);
     mock.stop();
   }
   if (!result) return fail(result.message());
