@@ -16,11 +16,11 @@ struct CameraConfig {
   std::string device;  // /dev/videoN, a video file, or a folder of images
   int width = 640;     // 0: keep the source's size
   int height = 480;
-  int fps = 30;        // requested rate; for image folders the playback rate
+  int fps = 30;                            // requested rate; for image folders the playback rate
   PixelFormat format = PixelFormat::Yuyv;  // V4L2: Yuyv or Mjpeg; files always give Bgr24
   int buffer_count = 4;                    // V4L2 mmap buffers requested
-  bool native_rate = true;                 // files: pace at the native rate, else as fast as possible
-  bool loop = false;                       // files: start again at the end
+  bool native_rate = true;  // files: pace at the native rate, else as fast as possible
+  bool loop = false;        // files: start again at the end
   Nanos reconnect_interval = kNanosPerSecond;  // V4L2: time between reopen attempts
 };
 
@@ -51,12 +51,12 @@ const char* to_string(CaptureResult result) noexcept;
 // Why the last call did not deliver a frame (hot-path code reports these, never strings).
 enum class CameraError : std::uint8_t {
   None,
-  DeviceLost,      // ENODEV/POLLERR: unplugged or the driver went away
-  ReopenFailed,    // a reconnect attempt failed; it is retried later
-  DequeueFailed,   // VIDIOC_DQBUF failed with another errno
-  RequeueFailed,   // VIDIOC_QBUF failed
-  PollFailed,      // poll() itself failed
-  ReadFailed,      // a file source could not decode the next frame
+  DeviceLost,     // ENODEV/POLLERR: unplugged or the driver went away
+  ReopenFailed,   // a reconnect attempt failed; it is retried later
+  DequeueFailed,  // VIDIOC_DQBUF failed with another errno
+  RequeueFailed,  // VIDIOC_QBUF failed
+  PollFailed,     // poll() itself failed
+  ReadFailed,     // a file source could not decode the next frame
 };
 
 const char* to_string(CameraError error) noexcept;

@@ -77,7 +77,9 @@ struct FileSource::Impl {
 FileSource::FileSource() : impl_(std::make_unique<Impl>()) {}
 FileSource::~FileSource() = default;
 
-bool FileSource::available() noexcept { return true; }
+bool FileSource::available() noexcept {
+  return true;
+}
 
 Status FileSource::configure(const CameraConfig& config) {
   impl_ = std::make_unique<Impl>();
@@ -152,7 +154,9 @@ Status FileSource::start() {
   return Status::ok();
 }
 
-void FileSource::stop() noexcept { impl_->streaming = false; }
+void FileSource::stop() noexcept {
+  impl_->streaming = false;
+}
 
 CaptureResult FileSource::poll(Frame& frame) noexcept {
   Impl& m = *impl_;
@@ -210,7 +214,9 @@ CaptureResult FileSource::wait(Frame& frame, Nanos deadline) noexcept {
   }
 }
 
-long FileSource::frame_count() const noexcept { return impl_->count; }
+long FileSource::frame_count() const noexcept {
+  return impl_->count;
+}
 
 double FileSource::native_period() const noexcept {
   return static_cast<double>(impl_->period) / static_cast<double>(kNanosPerSecond);
@@ -223,18 +229,30 @@ struct FileSource::Impl {};
 FileSource::FileSource() = default;
 FileSource::~FileSource() = default;
 
-bool FileSource::available() noexcept { return false; }
+bool FileSource::available() noexcept {
+  return false;
+}
 
 Status FileSource::configure(const CameraConfig& config) {
   return Status::error("file source " + config.device +
                        ": not built in (this build has no OpenCV: pkg-config opencv4)");
 }
-Status FileSource::start() { return Status::error("file source: not built in (no OpenCV)"); }
+Status FileSource::start() {
+  return Status::error("file source: not built in (no OpenCV)");
+}
 void FileSource::stop() noexcept {}
-CaptureResult FileSource::poll(Frame&) noexcept { return CaptureResult::NotStreaming; }
-CaptureResult FileSource::wait(Frame&, Nanos) noexcept { return CaptureResult::NotStreaming; }
-long FileSource::frame_count() const noexcept { return 0; }
-double FileSource::native_period() const noexcept { return 0.0; }
+CaptureResult FileSource::poll(Frame&) noexcept {
+  return CaptureResult::NotStreaming;
+}
+CaptureResult FileSource::wait(Frame&, Nanos) noexcept {
+  return CaptureResult::NotStreaming;
+}
+long FileSource::frame_count() const noexcept {
+  return 0;
+}
+double FileSource::native_period() const noexcept {
+  return 0.0;
+}
 
 #endif
 

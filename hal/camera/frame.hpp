@@ -41,15 +41,15 @@ struct Frame {
   PixelFormat format = PixelFormat::Unknown;
   int width = 0;
   int height = 0;
-  int stride = 0;                  // bytes per row (0 for compressed formats)
-  std::size_t bytes = 0;           // valid bytes at data (bytesused for MJPEG)
+  int stride = 0;         // bytes per row (0 for compressed formats)
+  std::size_t bytes = 0;  // valid bytes at data (bytesused for MJPEG)
   const std::uint8_t* data = nullptr;
-  Nanos timestamp = 0;             // CLOCK_MONOTONIC, ns
+  Nanos timestamp = 0;  // CLOCK_MONOTONIC, ns
   TimestampSource timestamp_source = TimestampSource::Driver;
-  std::uint32_t sequence = 0;      // source's frame counter
-  std::uint32_t dropped = 0;       // frames lost just before this one (sequence gap)
-  std::uint64_t dropped_total = 0; // frames lost since start()
-  bool corrupt = false;            // the driver flagged the data (V4L2_BUF_FLAG_ERROR)
+  std::uint32_t sequence = 0;       // source's frame counter
+  std::uint32_t dropped = 0;        // frames lost just before this one (sequence gap)
+  std::uint64_t dropped_total = 0;  // frames lost since start()
+  bool corrupt = false;             // the driver flagged the data (V4L2_BUF_FLAG_ERROR)
 };
 
 }  // namespace ace::camera

@@ -36,7 +36,9 @@ struct MjpegDecoder::Impl {
 MjpegDecoder::MjpegDecoder() : impl_(std::make_unique<Impl>()) {}
 MjpegDecoder::~MjpegDecoder() = default;
 
-bool MjpegDecoder::available() noexcept { return true; }
+bool MjpegDecoder::available() noexcept {
+  return true;
+}
 
 Status MjpegDecoder::open(int width, int height) {
   if (width <= 0 || height <= 0) return Status::error("MJPEG decoder: size must be positive");
@@ -46,8 +48,8 @@ Status MjpegDecoder::open(int width, int height) {
   return Status::ok();
 }
 
-DecodeResult MjpegDecoder::decode(const std::uint8_t* jpeg, std::size_t bytes,
-                                  MutablePlaneView dst, bool bgr) noexcept {
+DecodeResult MjpegDecoder::decode(const std::uint8_t* jpeg, std::size_t bytes, MutablePlaneView dst,
+                                  bool bgr) noexcept {
   if (impl_->width == 0 || jpeg == nullptr || bytes < 4) return DecodeResult::Corrupt;
   // Reject non-JPEG data before libjpeg sees it: SOI marker first.
   if (jpeg[0] != 0xFF || jpeg[1] != 0xD8) return DecodeResult::Corrupt;
@@ -86,7 +88,9 @@ struct MjpegDecoder::Impl {};
 MjpegDecoder::MjpegDecoder() = default;
 MjpegDecoder::~MjpegDecoder() = default;
 
-bool MjpegDecoder::available() noexcept { return false; }
+bool MjpegDecoder::available() noexcept {
+  return false;
+}
 
 Status MjpegDecoder::open(int, int) {
   return Status::error(

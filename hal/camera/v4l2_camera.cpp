@@ -12,6 +12,8 @@
 #include <cstring>
 #include <string>
 
+#include "hal/camera/v4l2_probe.hpp"
+
 namespace ace::camera {
 namespace {
 
@@ -23,15 +25,34 @@ int xioctl(int fd, unsigned long request, void* arg) noexcept {
   return r;
 }
 
-std::string errno_text(int err) { return std::string(std::strerror(err)); }
+std::string errno_text(int err) {
+  return std::string(std::strerror(err));
+}
 
-std::string fourcc_text(std::uint32_t code) {
-  std::string s(4, ' ');
-  for (int i = 0; i < 4; ++i) {
-    const char c = static_cast<char>((code >> (8 * i)) & 0xFF);
-    s[static_cast<std::size_t>(i)] = (c >= 32 && c < 127) ? c : '?';
+// What a failed ioctl's errno means for the user, beyond strerror.
+std::string errno_hint(int err) {
+  if (err == EBUSY) {
+    return " (device busy: another program is streaming from it; find it with fuser " +
+           std::string("or lsof on the device node)");
   }
-  return s;
+  if (err == ENODEV) return " (the device went away)";
+  return "";
+}
+
+// The capture formats a node offers, as "YUYV, NV12, …", for error messages.
+std::string offered_formats(int fd) {
+  std::string list;
+  v4l2_fmtdesc desc{};
+  desc.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
+  for (desc.index = 0; desc.index < 512 && xioctl(fd, VIDIOC_ENUM_FMT, &desc) == 0; ++desc.index) {
+    if (!list.empty()) list += ", ";
+    if (desc.index >= 12) {
+      list += "…";
+      break;
+    }
+    list += fourcc_text(desc.pixelformat);
+  }
+  return list.empty() ? "none" : list;
 }
 
 Nanos timeval_nanos(const timeval& tv) noexcept {
@@ -60,7 +81,9 @@ Status check_capabilities(const char* device, std::uint32_t device_caps) {
   return Status::ok();
 }
 
-V4l2Camera::~V4l2Camera() { close(); }
+V4l2Camera::~V4l2Camera() {
+  close();
+}
 
 Status V4l2Camera::configure(const CameraConfig& config) {
   close();
@@ -120,7 +143,8 @@ Status V4l2Camera::negotiate_format() {
   fmt.fmt.pix.field = V4L2_FIELD_NONE;
   if (xioctl(fd_, VIDIOC_S_FMT, &fmt) < 0) {
     last_errno_ = errno;
-    return Status::error("VIDIOC_S_FMT failed: " + errno_text(last_errno_));
+    return Status::error("VIDIOC_S_FMT failed: " + errno_text(last_errno_) +
+                         errno_hint(last_errno_));
   }
   // Read back what the driver really holds: S_FMT's answer and G_FMT must agree, G_FMT wins.
   if (xioctl(fd_, VIDIOC_G_FMT, &fmt) < 0) {
@@ -129,25 +153,22 @@ Status V4l2Camera::negotiate_format() {
   }
   const v4l2_pix_format& pix = fmt.fmt.pix;
   const PixelFormat applied = format_from_fourcc(pix.pixelformat);
-  if (applied == PixelFormat::Unknown) {
-    return Status::error(std::string("the driver offers ") + fourcc_text(pix.pixelformat) +
-                         " instead of " + to_string(config_.format) +
-                         "; only YUYV and MJPEG are supported (list formats with v4l2-ctl "
-                         "--list-formats-ext)");
-  }
+  // A driver answers an unsupported request with a format of its choice; the consumer was set
+  // up for the requested one, so anything else is refused rather than passed on.
   if (applied != config_.format) {
-    append(negotiated_.adjustments, std::string("format ") + to_string(config_.format) + " -> " +
-                                        to_string(applied));
+    return Status::error(std::string("the device does not offer ") + to_string(config_.format) +
+                         " (it answered with " + fourcc_text(pix.pixelformat) +
+                         "; it offers: " + offered_formats(fd_) +
+                         "); request YUYV or MJPEG as listed by 'ace camera probe'");
   }
   if (static_cast<int>(pix.width) != config_.width ||
       static_cast<int>(pix.height) != config_.height) {
-    append(negotiated_.adjustments, "size " + std::to_string(config_.width) + "x" +
-                                        std::to_string(config_.height) + " -> " +
-                                        std::to_string(pix.width) + "x" +
-                                        std::to_string(pix.height));
+    append(negotiated_.adjustments,
+           "size " + std::to_string(config_.width) + "x" + std::to_string(config_.height) + " -> " +
+               std::to_string(pix.width) + "x" + std::to_string(pix.height));
   }
-  if (applied == PixelFormat::Yuyv && (pix.bytesperline < pix.width * 2 ||
-                                       pix.sizeimage < pix.bytesperline * pix.height)) {
+  if (applied == PixelFormat::Yuyv &&
+      (pix.bytesperline < pix.width * 2 || pix.sizeimage < pix.bytesperline * pix.height)) {
     return Status::error("driver reported an inconsistent YUYV layout (bytesperline " +
                          std::to_string(pix.bytesperline) + ", sizeimage " +
                          std::to_string(pix.sizeimage) + ")");
@@ -173,7 +194,8 @@ Status V4l2Camera::negotiate_rate() {
   parm.parm.capture.timeperframe.denominator = static_cast<std::uint32_t>(config_.fps);
   if (xioctl(fd_, VIDIOC_S_PARM, &parm) < 0) {
     last_errno_ = errno;
-    return Status::error("VIDIOC_S_PARM failed: " + errno_text(last_errno_));
+    return Status::error("VIDIOC_S_PARM failed: " + errno_text(last_errno_) +
+                         errno_hint(last_errno_));
   }
   if (xioctl(fd_, VIDIOC_G_PARM, &parm) < 0) {
     last_errno_ = errno;
@@ -199,7 +221,8 @@ Status V4l2Camera::map_buffers() {
   req.memory = V4L2_MEMORY_MMAP;
   if (xioctl(fd_, VIDIOC_REQBUFS, &req) < 0) {
     last_errno_ = errno;
-    return Status::error("VIDIOC_REQBUFS (mmap) failed: " + errno_text(last_errno_));
+    return Status::error("VIDIOC_REQBUFS (mmap) failed: " + errno_text(last_errno_) +
+                         errno_hint(last_errno_));
   }
   if (req.count < 2) {
     return Status::error("the driver granted " + std::to_string(req.count) +
@@ -228,8 +251,8 @@ Status V4l2Camera::map_buffers() {
     buffer_count_ = i + 1;
   }
   if (static_cast<int>(req.count) != config_.buffer_count) {
-    append(negotiated_.adjustments, "buffers " + std::to_string(config_.buffer_count) + " -> " +
-                                        std::to_string(granted));
+    append(negotiated_.adjustments,
+           "buffers " + std::to_string(config_.buffer_count) + " -> " + std::to_string(granted));
   }
   negotiated_.buffer_count = granted;
   return Status::ok();
@@ -249,7 +272,8 @@ Status V4l2Camera::queue_all_and_stream_on() {
   int type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
   if (xioctl(fd_, VIDIOC_STREAMON, &type) < 0) {
     last_errno_ = errno;
-    return Status::error("VIDIOC_STREAMON failed: " + errno_text(last_errno_));
+    return Status::error("VIDIOC_STREAMON failed: " + errno_text(last_errno_) +
+                         errno_hint(last_errno_));
   }
   held_ = -1;
   sequence_.reset();
@@ -419,7 +443,9 @@ CaptureResult V4l2Camera::dequeue(Frame& frame, int timeout_ms) noexcept {
   return CaptureResult::Frame;
 }
 
-CaptureResult V4l2Camera::poll(Frame& frame) noexcept { return dequeue(frame, 0); }
+CaptureResult V4l2Camera::poll(Frame& frame) noexcept {
+  return dequeue(frame, 0);
+}
 
 CaptureResult V4l2Camera::wait(Frame& frame, Nanos deadline) noexcept {
   for (;;) {

@@ -26,8 +26,7 @@ bool fits(std::size_t bytes, int stride, int row_bytes, int height) noexcept {
 
 }  // namespace
 
-bool yuyv_to_rgb24(PlaneView src, int width, int height, MutablePlaneView dst,
-                   bool bgr) noexcept {
+bool yuyv_to_rgb24(PlaneView src, int width, int height, MutablePlaneView dst, bool bgr) noexcept {
   if (width <= 0 || height <= 0 || (width & 1) != 0 || width > (1 << 16) || height > (1 << 16)) {
     return false;
   }

@@ -22,7 +22,6 @@ struct MutablePlaneView {
 
 // Returns false (and writes nothing) when the sizes do not fit: odd width, a stride shorter
 // than a row, or a buffer shorter than its rows.
-bool yuyv_to_rgb24(PlaneView src, int width, int height, MutablePlaneView dst,
-                   bool bgr) noexcept;
+bool yuyv_to_rgb24(PlaneView src, int width, int height, MutablePlaneView dst, bool bgr) noexcept;
 
 }  // namespace ace::camera
