@@ -1,7 +1,7 @@
 #pragma once
 // One captured frame as handed out by a camera source: a view into a buffer the source
-// allocated at configure time. The view stays valid until the next poll()/wait()/stop() on the
-// same source.
+// allocated at configure time. The view stays valid until the same source hands out its next
+// frame, or stop().
 
 #include <cstddef>
 #include <cstdint>

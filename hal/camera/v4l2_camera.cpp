@@ -382,7 +382,6 @@ bool V4l2Camera::requeue_held() noexcept {
 CaptureResult V4l2Camera::dequeue(Frame& frame, int timeout_ms) noexcept {
   if (lost_ && !try_reconnect()) return CaptureResult::Disconnected;
   if (!streaming_) return CaptureResult::NotStreaming;
-  if (!requeue_held()) return lost_ ? CaptureResult::Disconnected : CaptureResult::Error;
 
   pollfd pfd{fd_, POLLIN, 0};
   int r;
@@ -416,6 +415,13 @@ CaptureResult V4l2Camera::dequeue(Frame& frame, int timeout_ms) noexcept {
   if (buf.index >= static_cast<std::uint32_t>(buffer_count_)) {
     error_ = CameraError::DequeueFailed;
     return CaptureResult::Error;
+  }
+  // The previous frame stays valid until a newer one is in hand (a poll that finds nothing
+  // leaves it alone); now its buffer goes back to the driver.
+  if (held_ != static_cast<int>(buf.index) && !requeue_held()) {
+    v4l2_buffer back = buf;
+    if (!lost_) (void)xioctl(fd_, VIDIOC_QBUF, &back);
+    return lost_ ? CaptureResult::Disconnected : CaptureResult::Error;
   }
   held_ = static_cast<int>(buf.index);
   const Buffer& b = buffers_[held_];

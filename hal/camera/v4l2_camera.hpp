@@ -4,7 +4,8 @@
 // sequence-gap accounting, and reconnect after the device vanishes.
 //
 // The frame handed out by poll()/wait() points into a driver buffer that the camera holds until
-// the next poll()/wait()/stop(); every other buffer stays queued so the driver keeps capturing.
+// a newer frame is dequeued (a poll that finds nothing leaves it valid) or stop(); every other
+// buffer stays queued so the driver keeps capturing.
 
 #include <cstddef>
 #include <cstdint>

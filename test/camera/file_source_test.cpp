@@ -135,7 +135,9 @@ TEST_GROUP(FileSourceFolder) {
     CHECK_TRUE(t::write_text(dir + "/notes.txt", "not an image\n"));  // ignored: not an image name
     ready = true;
   }
-  void teardown() override { t::remove_tree(dir); }
+  void teardown() override {
+    t::remove_tree(dir);
+  }
 };
 
 TEST(FileSourceFolder, PlaysImagesInNameOrderAsBgr) {

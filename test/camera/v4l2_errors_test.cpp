@@ -51,19 +51,22 @@ TEST(V4l2Errors, RegularFileIsNotAV4l2Device) {
 }
 
 TEST(V4l2Errors, OutputOnlyCapabilitiesAreNotACaptureDevice) {
-  const ace::Status s = check_capabilities("/dev/video1", V4L2_CAP_VIDEO_OUTPUT | V4L2_CAP_STREAMING);
+  const ace::Status s =
+      check_capabilities("/dev/video1", V4L2_CAP_VIDEO_OUTPUT | V4L2_CAP_STREAMING);
   CHECK_FALSE(s.is_ok());
   CHECK_TRUE(contains(s.message(), "/dev/video1 is not a video capture device"));
 }
 
 TEST(V4l2Errors, CaptureWithoutStreamingIsRefused) {
-  const ace::Status s = check_capabilities("/dev/video0", V4L2_CAP_VIDEO_CAPTURE | V4L2_CAP_READWRITE);
+  const ace::Status s =
+      check_capabilities("/dev/video0", V4L2_CAP_VIDEO_CAPTURE | V4L2_CAP_READWRITE);
   CHECK_FALSE(s.is_ok());
   CHECK_TRUE(contains(s.message(), "V4L2_CAP_STREAMING"));
 }
 
 TEST(V4l2Errors, CaptureWithStreamingPasses) {
-  CHECK_TRUE(check_capabilities("/dev/video0", V4L2_CAP_VIDEO_CAPTURE | V4L2_CAP_STREAMING).is_ok());
+  CHECK_TRUE(
+      check_capabilities("/dev/video0", V4L2_CAP_VIDEO_CAPTURE | V4L2_CAP_STREAMING).is_ok());
 }
 
 TEST(V4l2Errors, BadRequestsAreRefusedBeforeOpening) {

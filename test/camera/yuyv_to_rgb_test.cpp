@@ -36,12 +36,12 @@ TEST_GROUP(YuyvToRgb){};
 TEST(YuyvToRgb, HandComputedPixels) {
   // Two macropixels (4 pixels): Y0 U Y1 V each.
   const std::uint8_t yuyv[] = {
-      16,  128, 235, 128,  // black (Y=16) and white (Y=235), no chroma
-      81,  90,  100, 240,  // Y0=81, Y1=100 sharing U=90, V=240
+      16, 128, 235, 128,  // black (Y=16) and white (Y=235), no chroma
+      81, 90,  100, 240,  // Y0=81, Y1=100 sharing U=90, V=240
   };
   std::uint8_t rgb[12] = {};
-  CHECK_TRUE(yuyv_to_rgb24(PlaneView{yuyv, sizeof yuyv, 8}, 4, 1, MutablePlaneView{rgb, 12, 12},
-                           false));
+  CHECK_TRUE(
+      yuyv_to_rgb24(PlaneView{yuyv, sizeof yuyv, 8}, 4, 1, MutablePlaneView{rgb, 12, 12}, false));
   check_near({0, 0, 0}, rgb + 0);
   // 1.164 * 219 = 254.9 -> 255
   check_near({255, 255, 255}, rgb + 3);
@@ -81,8 +81,8 @@ TEST(YuyvToRgb, HonoursStridePadding) {
   // Rows of 2 pixels (4 bytes) padded to 8; the padding must not be read as pixels.
   const std::uint8_t yuyv[] = {16, 128, 16, 128, 99, 99, 99, 99, 235, 128, 235, 128, 7, 7, 7, 7};
   std::uint8_t rgb[2 * 10] = {};
-  CHECK_TRUE(yuyv_to_rgb24(PlaneView{yuyv, sizeof yuyv, 8}, 2, 2, MutablePlaneView{rgb, 20, 10},
-                           false));
+  CHECK_TRUE(
+      yuyv_to_rgb24(PlaneView{yuyv, sizeof yuyv, 8}, 2, 2, MutablePlaneView{rgb, 20, 10}, false));
   check_near({0, 0, 0}, rgb);
   check_near({0, 0, 0}, rgb + 3);
   check_near({255, 255, 255}, rgb + 10);
