@@ -15,12 +15,20 @@ std::vector<VectorPair> palm_to_tips() {
 
 }  // namespace
 
+std::vector<PinchPair> thumb_pinch_pairs() {
+  return {{"thumb_tip", "index_tip", 4, 8},
+          {"thumb_tip", "middle_tip", 4, 12},
+          {"thumb_tip", "ring_tip", 4, 16},
+          {"thumb_tip", "pinky_tip", 4, 20}};
+}
+
 RetargetConfig ability_hand_config(Side side) {
   RetargetConfig c;
   c.model_file = side == Side::kLeft ? "robots/ability_hand/left_hand.yaml"
                                      : "robots/ability_hand/right_hand.yaml";
   c.target_joints = {"thumb_q1", "thumb_q2", "index_q1", "middle_q1", "ring_q1", "pinky_q1"};
   c.vectors = palm_to_tips();
+  c.pinch.pairs = thumb_pinch_pairs();
   c.scale = 1.0;
   return c;
 }
@@ -33,6 +41,7 @@ RetargetConfig inspire_hand_config(Side side) {
                      "index_proximal_joint",     "middle_proximal_joint",
                      "ring_proximal_joint",      "pinky_proximal_joint"};
   c.vectors = palm_to_tips();
+  c.pinch.pairs = thumb_pinch_pairs();
   c.scale = 1.15;
   return c;
 }

@@ -11,8 +11,8 @@ namespace ace::retarget {
 
 namespace {
 
-using Square = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxHandJoints,
-                             kMaxHandJoints>;
+using Square =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxHandJoints, kMaxHandJoints>;
 
 HandConfig clipped(const HandConfig& q, const HandConfig& lower, const HandConfig& upper) {
   return q.cwiseMax(lower).cwiseMin(upper);
@@ -45,6 +45,23 @@ Status VectorRetargeter::configure(const kinematics::ModelSpec& spec,
   if (config.max_iterations < 1 || !(config.time_budget_us > 0.0)) {
     return Status::error(context + ": max_iterations and time_budget_us must be positive");
   }
+  const PinchConfig& pinch = config.pinch;
+  const std::size_t pinch_count = pinch.enabled ? pinch.pairs.size() : 0;
+  if (config.vectors.size() + pinch_count > static_cast<std::size_t>(kMaxVectors)) {
+    return Status::error(context + ": vectors plus pinch pairs must not exceed " +
+                         std::to_string(kMaxVectors));
+  }
+  if (pinch.enabled) {
+    if (pinch.pairs.empty()) return Status::error(context + ": pinch terms need pairs");
+    if (!(pinch.project_distance > 0.0) || !(pinch.escape_distance >= pinch.project_distance) ||
+        !std::isfinite(pinch.escape_distance)) {
+      return Status::error(context + ": pinch distances need 0 < project <= escape");
+    }
+    if (!(pinch.eta >= 0.0) || !(pinch.projected_weight >= 0.0) || !(pinch.free_weight >= 0.0) ||
+        !std::isfinite(pinch.eta + pinch.projected_weight + pinch.free_weight)) {
+      return Status::error(context + ": pinch eta and weights must be finite and >= 0");
+    }
+  }
   std::vector<std::string> frames;
   auto frame_index = [&frames](const std::string& name) {
     for (std::size_t i = 0; i < frames.size(); ++i) {
@@ -53,13 +70,24 @@ Status VectorRetargeter::configure(const kinematics::ModelSpec& spec,
     frames.push_back(name);
     return static_cast<int>(frames.size() - 1);
   };
+  auto valid_keypoint = [](int k) { return k >= 0 && k < hand::kHandLandmarks; };
   vector_count_ = static_cast<int>(config.vectors.size());
-  for (int i = 0; i < vector_count_; ++i) {
-    const VectorPair& pair = config.vectors[static_cast<std::size_t>(i)];
+  term_count_ = vector_count_ + static_cast<int>(pinch_count);
+  for (int i = 0; i < term_count_; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    if (pair.human_origin < 0 || pair.human_origin >= hand::kHandLandmarks ||
-        pair.human_task < 0 || pair.human_task >= hand::kHandLandmarks) {
-      return Status::error(context + ": vector " + std::to_string(i) +
+    VectorPair pair;
+    if (i < vector_count_) {
+      pair = config.vectors[k];
+      if (!(pair.weight >= 0.0) || !std::isfinite(pair.weight)) {
+        return Status::error(context + ": vector " + std::to_string(i) +
+                             ": weight must be finite and >= 0");
+      }
+    } else {
+      const PinchPair& p = pinch.pairs[k - config.vectors.size()];
+      pair = {p.robot_finger, p.robot_thumb, p.human_finger, p.human_thumb, pinch.free_weight};
+    }
+    if (!valid_keypoint(pair.human_origin) || !valid_keypoint(pair.human_task)) {
+      return Status::error(context + ": term " + std::to_string(i) +
                            ": human keypoint indices must be in 0.." +
                            std::to_string(hand::kHandLandmarks - 1));
     }
@@ -67,9 +95,14 @@ Status VectorRetargeter::configure(const kinematics::ModelSpec& spec,
     task_point_[k] = frame_index(pair.robot_task);
     human_origin_[k] = pair.human_origin;
     human_task_[k] = pair.human_task;
+    weights_[k] = pair.weight;
+    pinched_[k] = false;
     targets_[k].setZero();
   }
-  if (Status s = kinematics_.build(spec, frames, config.target_joints); !s) return s;
+  if (Status s = kinematics_.build(spec, frames, config.target_joints, config.respect_mimic_limits);
+      !s) {
+    return s;
+  }
   config_ = config;
   for (PointJacobian& j : point_jacobians_) j.setZero(3, dof());
   for (Terms& t : terms_) {
@@ -82,44 +115,63 @@ Status VectorRetargeter::configure(const kinematics::ModelSpec& spec,
 void VectorRetargeter::reset() {
   q_prev_ = 0.5 * (lower() + upper());
   have_prev_ = false;
+  pinched_.fill(false);
 }
 
 bool VectorRetargeter::set_targets(const hand::HandPoints& keypoints) {
-  for (int i = 0; i < vector_count_; ++i) {
+  std::array<Eigen::Vector3d, kMaxVectors> human{};
+  for (int i = 0; i < term_count_; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const hand::Point3& a = keypoints[static_cast<std::size_t>(human_origin_[k])];
     const hand::Point3& b = keypoints[static_cast<std::size_t>(human_task_[k])];
-    const Eigen::Vector3d v(double(b.x) - a.x, double(b.y) - a.y, double(b.z) - a.z);
-    if (!v.allFinite()) return false;
-    targets_[k] = config_.scale * v;
+    human[k] = Eigen::Vector3d(double(b.x) - a.x, double(b.y) - a.y, double(b.z) - a.z);
+    if (!human[k].allFinite()) return false;  // nothing changes on bad input
+  }
+  const PinchConfig& pinch = config_.pinch;
+  for (int i = 0; i < term_count_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    targets_[k] = config_.scale * human[k];
+    if (i < vector_count_) continue;
+    // Hysteresis: engage below project_distance, release above escape_distance.
+    const double distance = human[k].norm();
+    bool& on = pinched_[k - static_cast<std::size_t>(vector_count_)];
+    if (distance < pinch.project_distance) on = true;
+    if (distance > pinch.escape_distance) on = false;
+    weights_[k] = on ? pinch.projected_weight : pinch.free_weight;
+    if (on) {
+      targets_[k].setZero();
+      if (distance > 0.0) targets_[k] = (pinch.eta / distance) * human[k];
+    }
   }
   return true;
 }
 
-bool VectorRetargeter::evaluate(const HandConfig& q, const HandConfig& q_prev,
-                                bool with_jacobian, Terms& t) {
+bool VectorRetargeter::evaluate(const HandConfig& q, const HandConfig& q_prev, bool with_jacobian,
+                                Terms& t) {
   if (!kinematics_.evaluate(q, positions_.data(),
                             with_jacobian ? point_jacobians_.data() : nullptr)) {
     return false;
   }
   const double delta = config_.huber_delta;
+  const double inv_n = 1.0 / term_count_;
   double sum = 0.0;
-  for (int i = 0; i < vector_count_; ++i) {
+  for (int i = 0; i < term_count_; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const auto o = static_cast<std::size_t>(origin_point_[k]);
     const auto p = static_cast<std::size_t>(task_point_[k]);
     t.residual[k] = positions_[p] - positions_[o] - targets_[k];
     const double d = t.residual[k].norm();
+    const double w = weights_[k] * inv_n;
     if (d < delta) {
-      sum += 0.5 * d * d / delta;
-      t.weight[k] = 1.0 / delta;
+      sum += w * (0.5 * d * d / delta);
+      t.weight[k] = w / delta;
     } else {
-      sum += d - 0.5 * delta;
-      t.weight[k] = 1.0 / d;
+      sum += w * (d - 0.5 * delta);
+      t.weight[k] = w / d;
     }
     if (with_jacobian) t.jacobian[k] = point_jacobians_[p] - point_jacobians_[o];
   }
-  t.value = sum / vector_count_ + config_.smoothness * (q - q_prev).squaredNorm();
+  t.value = sum + config_.smoothness * (q - q_prev).squaredNorm();
   return true;
 }
 
@@ -131,10 +183,9 @@ double VectorRetargeter::objective(const HandConfig& q, const HandConfig& q_prev
   }
   if (gradient != nullptr) {
     *gradient = 2.0 * config_.smoothness * (q - q_prev);
-    for (int i = 0; i < vector_count_; ++i) {
+    for (int i = 0; i < term_count_; ++i) {
       const auto k = static_cast<std::size_t>(i);
-      gradient->noalias() +=
-          (t.weight[k] / vector_count_) * (t.jacobian[k].transpose() * t.residual[k]);
+      gradient->noalias() += t.weight[k] * (t.jacobian[k].transpose() * t.residual[k]);
     }
   }
   return t.value;
@@ -152,7 +203,6 @@ bool VectorRetargeter::solve(const HandConfig& q_start, const HandConfig& q_prev
   }
   const HandConfig& lo = lower();
   const HandConfig& hi = upper();
-  const double inv_n = 1.0 / vector_count_;
   const double lambda2 = 2.0 * config_.smoothness;
 
   HandConfig q = clipped(q_start, lo, hi);
@@ -176,9 +226,9 @@ bool VectorRetargeter::solve(const HandConfig& q_start, const HandConfig& q_prev
     const Terms& t = terms_[static_cast<std::size_t>(current)];
     gradient = lambda2 * (q - q_prev);
     hessian = Square::Identity(n, n) * lambda2;
-    for (int i = 0; i < vector_count_; ++i) {
+    for (int i = 0; i < term_count_; ++i) {
       const auto k = static_cast<std::size_t>(i);
-      const double w = t.weight[k] * inv_n;
+      const double w = t.weight[k];
       gradient.noalias() += w * (t.jacobian[k].transpose() * t.residual[k]);
       hessian.noalias() += w * (t.jacobian[k].transpose() * t.jacobian[k]);
     }
@@ -229,7 +279,8 @@ bool VectorRetargeter::solve(const HandConfig& q_start, const HandConfig& q_prev
       ++stats_.evaluations;
       if (evaluate(trial, q_prev, true, next) && next.value < t.value) {
         accepted = true;
-        tiny_step = moved < config_.step_tolerance;
+        tiny_step =
+            moved < config_.step_tolerance || t.value - next.value < config_.value_tolerance;
         q = trial;
         current = 1 - current;
         damping = std::max(damping * (1.0 / 3.0), 1e-12);

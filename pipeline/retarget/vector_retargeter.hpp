@@ -2,13 +2,15 @@
 // Vector retargeting: robot hand joint positions whose palm-to-fingertip vectors match the
 // human hand's, scaled.
 //
-//   E(q) = (1/N) sum_i huber_delta(|r_i(q) - s v_i|) + lambda |q - q_prev|^2
+//   E(q) = (1/N) sum_i w_i huber_delta(|r_i(q) - t_i|) + lambda |q - q_prev|^2
 //
-// r_i(q) = p_task_i(q) - p_origin_i(q) from the hand's forward kinematics, v_i the same vector
-// between two human keypoints (wrist frame), s the hand's scale, huber_delta(d) = d^2/(2 delta)
-// below delta and d - delta/2 above, q_prev the previous frame's solution. The smoothness term
-// is part of both the value and the gradient. q holds the optimised (actuated) joints only,
-// inside box limits; mimic joints follow inside the kinematics.
+// r_i(q) = p_task_i(q) - p_origin_i(q) from the hand's forward kinematics, t_i = s v_i with v_i
+// the same vector between two human keypoints (wrist frame) and s the hand's scale,
+// huber_delta(d) = d^2/(2 delta) below delta and d - delta/2 above, q_prev the previous frame's
+// solution. The smoothness term is part of both the value and the gradient. q holds the
+// optimised (actuated) joints only, inside box limits; mimic joints follow inside the
+// kinematics. With pinch terms on, N also counts one finger-to-thumb vector per pinch pair
+// whose target and weight switch to a pinch (DexPilot) while the operator pinches.
 //
 // Solver: projected Levenberg-Marquardt on the Huber terms' reweighted Gauss-Newton model
 // (weights h'(d)/d, which majorise the Huber loss), with the bound-active joints frozen per
@@ -28,14 +30,14 @@
 
 namespace ace::retarget {
 
-inline constexpr int kMaxVectors = 12;
+inline constexpr int kMaxVectors = 12;  // vectors plus pinch pairs
 
 enum class StopReason : std::uint8_t {
-  kConverged,      // step or projected gradient below tolerance
-  kNoDecrease,     // no damped step decreases E any more (at the optimum to rounding)
-  kIterationCap,   // max_iterations reached
-  kTimeCap,        // time_budget_us reached
-  kInvalidInput,   // non-finite keypoints or start; the output is the previous solution
+  kConverged,     // step or projected gradient below tolerance
+  kNoDecrease,    // no damped step decreases E any more (at the optimum to rounding)
+  kIterationCap,  // max_iterations reached
+  kTimeCap,       // time_budget_us reached
+  kInvalidInput,  // non-finite keypoints or start; the output is the previous solution
 };
 
 struct SolveStats {
@@ -58,16 +60,20 @@ class VectorRetargeter {
   void reset();
 
   // Building blocks, exposed for tests and for running other solvers on the same objective.
-  bool set_targets(const hand::HandPoints& keypoints);  // s * (kp[task] - kp[origin])
-  void set_target(int vector, const Eigen::Vector3d& target) {
-    targets_[static_cast<std::size_t>(vector)] = target;
+  // Targets s * (kp[task] - kp[origin]) and weights of every term; pinch states advance.
+  bool set_targets(const hand::HandPoints& keypoints);
+  void set_target(int term, const Eigen::Vector3d& target) {
+    targets_[static_cast<std::size_t>(term)] = target;
   }
-  const Eigen::Vector3d& target(int vector) const {
-    return targets_[static_cast<std::size_t>(vector)];
-  }
-  // E(q) and optionally its gradient. NaN when q is invalid.
+  const Eigen::Vector3d& target(int term) const { return targets_[static_cast<std::size_t>(term)]; }
+  double weight(int term) const { return weights_[static_cast<std::size_t>(term)]; }
+  // Terms 0..vector_count()-1 are the configured vectors, then the pinch pairs.
+  int term_count() const { return term_count_; }
+  bool pinching(int pair) const { return pinched_[static_cast<std::size_t>(pair)]; }
+  // E(q) and optionally its gradient. NaN when q is invalid. Allocation-free.
   double objective(const HandConfig& q, const HandConfig& q_prev, HandConfig* gradient);
   // Minimises E from q_start (clipped to the box) with smoothness anchor q_prev.
+  // Allocation-free and bounded by max_iterations and time_budget_us.
   bool solve(const HandConfig& q_start, const HandConfig& q_prev, HandConfig& q_out);
 
   int dof() const { return kinematics_.dof(); }
@@ -83,7 +89,7 @@ class VectorRetargeter {
   // Residuals and Jacobians at one iterate.
   struct Terms {
     std::array<Eigen::Vector3d, kMaxVectors> residual{};
-    std::array<double, kMaxVectors> weight{};  // h'(d)/d
+    std::array<double, kMaxVectors> weight{};  // w_i h'(d)/d / N: the reweighted GN weight
     std::array<PointJacobian, kMaxVectors> jacobian{};
     double value = 0.0;
   };
@@ -92,11 +98,14 @@ class VectorRetargeter {
   RetargetConfig config_;
   HandKinematics kinematics_;
   int vector_count_ = 0;
+  int term_count_ = 0;
   std::array<int, kMaxVectors> origin_point_{};
   std::array<int, kMaxVectors> task_point_{};
   std::array<int, kMaxVectors> human_origin_{};
   std::array<int, kMaxVectors> human_task_{};
   std::array<Eigen::Vector3d, kMaxVectors> targets_{};
+  std::array<double, kMaxVectors> weights_{};
+  std::array<bool, kMaxVectors> pinched_{};
   std::array<Eigen::Vector3d, kMaxHandPoints> positions_{};
   std::array<PointJacobian, kMaxHandPoints> point_jacobians_{};
   std::array<Terms, 2> terms_{};
