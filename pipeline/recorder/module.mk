@@ -7,3 +7,12 @@ ifeq ($(CROSS),)
     LIB_PKGS += hdf5-serial
   endif
 endif
+
+# JPEG frames use OpenCV's imgcodecs (Debian libopencv-dev), host builds only; without it an
+# episode asking for JPEG frames is refused with a clear message and raw frames still work.
+ifeq ($(CROSS),)
+  ifeq ($(shell pkg-config --exists opencv4 && echo yes),yes)
+    CPPFLAGS += $(patsubst -I%,-isystem %,$(shell pkg-config --cflags-only-I opencv4))
+    LIB_LDLIBS += -lopencv_imgcodecs -lopencv_imgproc -lopencv_core
+  endif
+endif
