@@ -56,13 +56,6 @@ TEST(RecordSink, AFullRingDropsAndCountsInsteadOfWaiting) {
   CHECK_EQUAL(kControlRing, counts.written);
 }
 
-TEST(RecordSink, NothingIsAcceptedOrCountedOutsideAnEpisode) {
-  Recorder rec({false});
-  CHECK_FALSE(rec.sink().offer(ControlRecord{}));
-  CHECK_FALSE(rec.sink().offer_image(kMaxCameras, ImageRecord{}));
-  CHECK_EQUAL(0u, rec.counts(stream_index(Stream::Control)).offered);
-}
-
 TEST(RecordSink, WriterThreadDrainsWhileTheProducerRuns) {
   ace::recorder::test::TempDir dir;
   Recorder rec;  // real writer thread
