@@ -23,6 +23,7 @@
 #include "firmware_like/loop.hpp"
 #include "firmware_like/rt_setup.hpp"
 #include "pipeline/recorder/recorder.hpp"
+#include "pipeline/recorder/recorder_stage.hpp"
 #include "test/bench/bench_json.hpp"
 
 namespace {
@@ -34,38 +35,34 @@ constexpr std::size_t kExoJoints = 12;
 constexpr std::size_t kWidth = 640, kHeight = 480;
 constexpr int kCameras = 2;
 
-// Offers the control-rate streams, and measures the interval between its own cycle starts.
-class RecordingStage final : public ace::Stage {
+// Stands in for the pipeline stages before the recorder: fills the record frame each cycle,
+// and measures the interval between its own cycle starts.
+class PipelineStage final : public ace::Stage {
  public:
-  RecordingStage(RecordSink* sink, ace::Clock& clock) : sink_(sink), clock_(clock) {}
-  const char* name() const noexcept override { return "recording"; }
+  PipelineStage(RecordFrame& frame, ace::Clock& clock) : frame_(frame), clock_(clock) {}
+  const char* name() const noexcept override { return "pipeline"; }
   void step(const ace::CycleInfo& c) noexcept override {
     const ace::Nanos now = clock_.now();
     if (last_ != 0) max_period_ = std::max(max_period_, now - last_);
     last_ = now;
-    if (sink_ == nullptr) return;
-    control_.stamp_ns = now;
     for (std::size_t j = 0; j < kJoints; ++j) {
-      control_.qpos[j] = std::sin(1e-3 * static_cast<double>(c.cycle) + static_cast<double>(j));
-      control_.action[j] = control_.qpos[j] + 0.01;
+      frame_.control.qpos[j] =
+          std::sin(1e-3 * static_cast<double>(c.cycle) + static_cast<double>(j));
+      frame_.control.action[j] = frame_.control.qpos[j] + 0.01;
     }
-    (void)sink_->offer(control_);
-    exo_.stamp_ns = now;
-    for (std::size_t j = 0; j < kExoJoints; ++j) exo_.exo_joints[j] = control_.qpos[j];
-    (void)sink_->offer(exo_);
+    frame_.exo.stamp_ns = now;
+    for (std::size_t j = 0; j < kExoJoints; ++j) frame_.exo.exo_joints[j] = frame_.control.qpos[j];
+    frame_.exo_fresh = true;
     if (c.cycle % 33 == 0) {
-      hand_.stamp_ns = now;
-      (void)sink_->offer(hand_);
+      frame_.hand.stamp_ns = now;
+      frame_.hand_fresh = true;
     }
   }
   ace::Nanos max_period() const noexcept { return max_period_; }
 
  private:
-  RecordSink* sink_;
+  RecordFrame& frame_;
   ace::Clock& clock_;
-  ControlRecord control_;
-  ExoRecord exo_;
-  HandRecord hand_;
   ace::Nanos last_ = 0;
   ace::Nanos max_period_ = 0;
 };
@@ -146,8 +143,10 @@ Run run(double seconds, bool record, int jpeg_quality, int fifo_priority,
     if (fifo_priority > 0 && !ace::rt::set_fifo_priority(fifo_priority).ok) return;
     ace::MonotonicClock clock;
     ace::Loop loop({"control", ace::kNanosPerMilli}, clock);
-    RecordingStage stage(record ? &recorder->sink() : nullptr, clock);
+    RecorderStage recorder_stage(recorder->sink());
+    PipelineStage stage(recorder_stage.frame(), clock);
     (void)loop.add(stage);
+    if (record) (void)loop.add(recorder_stage);
     if (!loop.configure() || !loop.activate()) return;
     loop.run_cycles(static_cast<std::uint64_t>(seconds * 1000));
     loop.deactivate();
