@@ -34,6 +34,7 @@ Status HandKinematics::build(const kinematics::ModelSpec& spec,
   }
   for (std::size_t p = 0; p < frames.size(); ++p) {
     Point& point = points_[p];
+    point.mask = 0;
     kinematics::BuildOptions options;
     options.tip = frames[p];
     if (Status s = point.model.build(spec, options); !s) return s;
@@ -52,6 +53,7 @@ Status HandKinematics::build(const kinematics::ModelSpec& spec,
                              "their leaders are)");
       }
       point.global[static_cast<std::size_t>(v)] = global;
+      point.mask |= 1u << global;
       lower_[global] = point.model.lower()[v];
       upper_[global] = point.model.upper()[v];
       seen[static_cast<std::size_t>(global)] = true;
@@ -130,23 +132,30 @@ bool HandKinematics::evaluate(const HandConfig& q, Eigen::Vector3d* positions,
                               PointJacobian* jacobians) {
   if (q.size() != dof_ || !q.allFinite()) return false;
   for (int p = 0; p < point_count_; ++p) {
-    Point& point = points_[static_cast<std::size_t>(p)];
-    const int n = point.model.dof();
-    for (int v = 0; v < n; ++v) point.q_local[v] = q[point.global[static_cast<std::size_t>(v)]];
-    if (jacobians == nullptr) {
-      if (!kinematics::forward_kinematics(point.model, point.data, point.q_local)) return false;
-    } else {
-      if (!kinematics::jacobian(point.model, point.data, point.q_local, point.jacobian)) {
-        return false;
-      }
-      PointJacobian& out = jacobians[p];
-      out.setZero(3, dof_);
-      for (int v = 0; v < n; ++v) {
-        out.col(point.global[static_cast<std::size_t>(v)]) += point.jacobian.col(v).head<3>();
-      }
+    if (!evaluate_point(p, q, positions[p], jacobians == nullptr ? nullptr : &jacobians[p])) {
+      return false;
     }
-    positions[p] = point.data.tip_position;
   }
+  return true;
+}
+
+bool HandKinematics::evaluate_point(int p, const HandConfig& q, Eigen::Vector3d& position,
+                                    PointJacobian* jacobian) {
+  Point& point = points_[static_cast<std::size_t>(p)];
+  const int n = point.model.dof();
+  for (int v = 0; v < n; ++v) point.q_local[v] = q[point.global[static_cast<std::size_t>(v)]];
+  if (jacobian == nullptr) {
+    if (!kinematics::forward_kinematics(point.model, point.data, point.q_local)) return false;
+  } else {
+    if (!kinematics::jacobian(point.model, point.data, point.q_local, point.jacobian)) {
+      return false;
+    }
+    jacobian->setZero(3, dof_);
+    for (int v = 0; v < n; ++v) {
+      jacobian->col(point.global[static_cast<std::size_t>(v)]) += point.jacobian.col(v).head<3>();
+    }
+  }
+  position = point.data.tip_position;
   return true;
 }
 

@@ -12,6 +12,7 @@
 #include <Eigen/Dense>
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,11 @@ class HandKinematics {
   // Positions (root frame) of every frame and, when jacobians is non-null, their 3 x dof
   // linear Jacobians. False when q has the wrong size or is not finite.
   bool evaluate(const HandConfig& q, Eigen::Vector3d* positions, PointJacobian* jacobians);
+  // The same for frame p alone (q is not checked here).
+  bool evaluate_point(int p, const HandConfig& q, Eigen::Vector3d& position,
+                      PointJacobian* jacobian);
+  // Bit j set: optimised joint j moves frame p.
+  std::uint32_t point_joints(int p) const { return points_[static_cast<std::size_t>(p)].mask; }
 
   // Every movable joint on the chains (optimised and mimic), in model-file order, and their
   // values for q: what a simulator or a URDF-driven viewer needs.
@@ -70,6 +76,7 @@ class HandKinematics {
     ChainModel::Config q_local;
     ChainModel::Jacobian jacobian;
     std::array<int, kMaxChainJoints> global{};  // local variable -> global joint index
+    std::uint32_t mask = 0;
   };
   std::array<Point, kMaxHandPoints> points_{};
   std::array<std::string, kMaxHandJoints> joint_names_{};

@@ -56,7 +56,9 @@ struct RetargetConfig {
   double time_budget_us = 200;        // the solve stops after this long, keeping the best iterate
   double step_tolerance = 1e-9;       // [rad] stop when the accepted step is this small
   double gradient_tolerance = 1e-10;  // stop when the projected gradient is this small
-  double value_tolerance = 1e-12;     // stop when an accepted step lowers E by less than this
+  // Stop when a step lowers (or the Gauss-Newton model predicts it would lower) E by less than
+  // this: 1e-10 is a residual change of about 5 um on one vector.
+  double value_tolerance = 1e-10;
 };
 
 RetargetConfig ability_hand_config(Side side);

@@ -104,7 +104,12 @@ Status VectorRetargeter::configure(const kinematics::ModelSpec& spec,
     return s;
   }
   config_ = config;
+  build_blocks();
   for (PointJacobian& j : point_jacobians_) j.setZero(3, dof());
+  if (!kinematics_.evaluate(0.5 * (lower() + upper()), positions_.data(),
+                            point_jacobians_.data())) {
+    return Status::error(context + ": forward kinematics failed at mid-range");
+  }
   for (Terms& t : terms_) {
     for (PointJacobian& j : t.jacobian) j.setZero(3, dof());
   }
@@ -146,39 +151,114 @@ bool VectorRetargeter::set_targets(const hand::HandPoints& keypoints) {
   return true;
 }
 
+void VectorRetargeter::term(int i, bool with_jacobian, Terms& t) const {
+  const auto k = static_cast<std::size_t>(i);
+  const auto o = static_cast<std::size_t>(origin_point_[k]);
+  const auto p = static_cast<std::size_t>(task_point_[k]);
+  t.residual[k] = positions_[p] - positions_[o] - targets_[k];
+  const double d = t.residual[k].norm();
+  const double w = weights_[k] / term_count_;
+  const double delta = config_.huber_delta;
+  if (d < delta) {
+    t.value += w * (0.5 * d * d / delta);
+    t.weight[k] = w / delta;
+  } else {
+    t.value += w * (d - 0.5 * delta);
+    t.weight[k] = w / d;
+  }
+  if (with_jacobian) t.jacobian[k] = point_jacobians_[p] - point_jacobians_[o];
+}
+
 bool VectorRetargeter::evaluate(const HandConfig& q, const HandConfig& q_prev, bool with_jacobian,
                                 Terms& t) {
   if (!kinematics_.evaluate(q, positions_.data(),
                             with_jacobian ? point_jacobians_.data() : nullptr)) {
     return false;
   }
-  const double delta = config_.huber_delta;
-  const double inv_n = 1.0 / term_count_;
-  double sum = 0.0;
-  for (int i = 0; i < term_count_; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    const auto o = static_cast<std::size_t>(origin_point_[k]);
-    const auto p = static_cast<std::size_t>(task_point_[k]);
-    t.residual[k] = positions_[p] - positions_[o] - targets_[k];
-    const double d = t.residual[k].norm();
-    const double w = weights_[k] * inv_n;
-    if (d < delta) {
-      sum += w * (0.5 * d * d / delta);
-      t.weight[k] = w / delta;
-    } else {
-      sum += w * (d - 0.5 * delta);
-      t.weight[k] = w / d;
-    }
-    if (with_jacobian) t.jacobian[k] = point_jacobians_[p] - point_jacobians_[o];
-  }
-  t.value = sum + config_.smoothness * (q - q_prev).squaredNorm();
+  t.value = 0.0;
+  for (int i = 0; i < term_count_; ++i) term(i, with_jacobian, t);
+  t.value += config_.smoothness * (q - q_prev).squaredNorm();
   return true;
+}
+
+bool VectorRetargeter::evaluate_block(const Block& b, const HandConfig& q, const HandConfig& q_prev,
+                                      Terms& t) {
+  for (int i = 0; i < b.point_count; ++i) {
+    const auto p = static_cast<std::size_t>(b.points[static_cast<std::size_t>(i)]);
+    if (!kinematics_.evaluate_point(static_cast<int>(p), q, positions_[p], &point_jacobians_[p])) {
+      return false;
+    }
+  }
+  t.value = 0.0;
+  for (int i = 0; i < b.term_count; ++i) term(b.terms[static_cast<std::size_t>(i)], true, t);
+  for (int a = 0; a < b.joint_count; ++a) {
+    const int j = b.joints[static_cast<std::size_t>(a)];
+    t.value += config_.smoothness * (q[j] - q_prev[j]) * (q[j] - q_prev[j]);
+  }
+  return true;
+}
+
+void VectorRetargeter::build_blocks() {
+  // Joints are linked when a term moves both; blocks are the connected groups.
+  const int n = dof();
+  std::array<int, kMaxHandJoints> group{};
+  for (int j = 0; j < n; ++j) group[static_cast<std::size_t>(j)] = j;
+  auto mask_of = [this](int i) {
+    const auto k = static_cast<std::size_t>(i);
+    return kinematics_.point_joints(origin_point_[k]) | kinematics_.point_joints(task_point_[k]);
+  };
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int i = 0; i < term_count_; ++i) {
+      const std::uint32_t mask = mask_of(i);
+      int low = n;
+      for (int j = 0; j < n; ++j) {
+        if (mask & (1u << j)) low = std::min(low, group[static_cast<std::size_t>(j)]);
+      }
+      for (int j = 0; j < n; ++j) {
+        if ((mask & (1u << j)) && group[static_cast<std::size_t>(j)] != low) {
+          // Relabel the whole group, not only this joint.
+          const int old = group[static_cast<std::size_t>(j)];
+          for (int m = 0; m < n; ++m) {
+            if (group[static_cast<std::size_t>(m)] == old) group[static_cast<std::size_t>(m)] = low;
+          }
+          changed = true;
+        }
+      }
+    }
+  }
+  block_count_ = 0;
+  for (int root = 0; root < n; ++root) {
+    Block b;
+    std::uint32_t joints = 0;
+    for (int j = 0; j < n; ++j) {
+      if (group[static_cast<std::size_t>(j)] != root) continue;
+      b.joints[static_cast<std::size_t>(b.joint_count++)] = j;
+      joints |= 1u << j;
+    }
+    if (b.joint_count == 0) continue;
+    std::uint32_t points = 0;
+    for (int i = 0; i < term_count_; ++i) {
+      if ((mask_of(i) & joints) == 0) continue;
+      b.terms[static_cast<std::size_t>(b.term_count++)] = i;
+      points |= 1u << origin_point_[static_cast<std::size_t>(i)];
+      points |= 1u << task_point_[static_cast<std::size_t>(i)];
+    }
+    // Frames no joint moves (the palm) were placed once in configure().
+    for (int p = 0; p < kinematics_.point_count(); ++p) {
+      if ((points & (1u << p)) && kinematics_.point_joints(p) != 0) {
+        b.points[static_cast<std::size_t>(b.point_count++)] = p;
+      }
+    }
+    blocks_[static_cast<std::size_t>(block_count_++)] = b;
+  }
 }
 
 double VectorRetargeter::objective(const HandConfig& q, const HandConfig& q_prev,
                                    HandConfig* gradient) {
   Terms& t = terms_[0];
-  if (q_prev.size() != dof() || !evaluate(q, q_prev, gradient != nullptr, t)) {
+  if (q_prev.size() != dof() || !q_prev.allFinite() ||
+      !evaluate(q, q_prev, gradient != nullptr, t)) {
     return std::numeric_limits<double>::quiet_NaN();
   }
   if (gradient != nullptr) {
@@ -193,54 +273,127 @@ double VectorRetargeter::objective(const HandConfig& q, const HandConfig& q_prev
 
 bool VectorRetargeter::solve(const HandConfig& q_start, const HandConfig& q_prev,
                              HandConfig& q_out) {
-  const Nanos started = monotonic_now();
-  const auto budget = static_cast<Nanos>(config_.time_budget_us * 1000.0);
+  const Nanos deadline =
+      monotonic_now() + static_cast<Nanos>(config_.time_budget_us * kNanosPerMicro);
   stats_ = SolveStats{};
+  clock_countdown_ = kClockEvery;
   const int n = dof();
   if (q_start.size() != n || q_prev.size() != n || !q_start.allFinite() || !q_prev.allFinite()) {
     stats_.stop = StopReason::kInvalidInput;
     return false;
   }
+  HandConfig q = clipped(q_start, lower(), upper());
+  double total = 0.0;
+  StopReason worst = StopReason::kConverged;
+  for (int i = 0; i < block_count_; ++i) {
+    double value = 0.0;
+    solve_block(blocks_[static_cast<std::size_t>(i)], q, q_prev, deadline, i == 0, value);
+    if (stats_.stop == StopReason::kInvalidInput) {
+      return false;
+    }
+    total += value;
+    // The worst way any block ended describes the solve.
+    if (static_cast<int>(stats_.stop) > static_cast<int>(worst)) worst = stats_.stop;
+  }
+  stats_.stop = worst;
+  stats_.objective = total;
+  q_out = q;
+  return true;
+}
+
+namespace {
+
+// Solves (a + damping I) x = rhs for the leading n x n block; false if not positive definite.
+bool solve_damped(const Square& a, double damping, const HandConfig& rhs, Eigen::LLT<Square>& llt,
+                  Square& work, HandConfig& x) {
+  const int n = static_cast<int>(rhs.size());
+  if (n == 1) {  // one free joint (a finger): no factorisation
+    const double d = a(0, 0) + damping;
+    if (!(d > 0.0)) return false;
+    x.resize(1);
+    x[0] = rhs[0] / d;
+    return true;
+  }
+  work = a;
+  work.diagonal().array() += damping;
+  llt.compute(work);
+  if (llt.info() != Eigen::Success) return false;
+  x = llt.solve(rhs);
+  return true;
+}
+
+}  // namespace
+
+bool VectorRetargeter::out_of_time(Nanos deadline) {
+  if (--clock_countdown_ > 0) return false;
+  clock_countdown_ = kClockEvery;
+  return monotonic_now() > deadline;
+}
+
+void VectorRetargeter::solve_block(const Block& b, HandConfig& q, const HandConfig& q_prev,
+                                   Nanos deadline, bool first, double& value) {
   const HandConfig& lo = lower();
   const HandConfig& hi = upper();
   const double lambda2 = 2.0 * config_.smoothness;
-
-  HandConfig q = clipped(q_start, lo, hi);
+  const int m = b.joint_count;
   int current = 0;
-  if (!evaluate(q, q_prev, true, terms_[0])) {
+  int iterations = 0;
+  if (!evaluate_block(b, q, q_prev, terms_[0])) {
     stats_.stop = StopReason::kInvalidInput;
-    return false;
+    return;
   }
-  stats_.evaluations = 1;
+  ++stats_.evaluations;
+  if (!first && out_of_time(deadline)) {  // earlier blocks used the time: keep q
+    value = terms_[0].value;
+    stats_.stop = StopReason::kTimeCap;
+    return;
+  }
   double damping = -1.0;  // set from the first Hessian's scale
   StopReason stop = StopReason::kIterationCap;
 
-  HandConfig gradient;
-  Square hessian;
+  // Block-local gradient and Gauss-Newton Hessian (index a = block joint a).
+  HandConfig gradient(m);
+  Square hessian(m, m);
   Square reduced;
+  Square work;
   HandConfig reduced_rhs;
+  HandConfig step;
+  HandConfig trial;
   std::array<int, kMaxHandJoints> free_index{};
-  Eigen::LLT<Square> llt(n);
+  Eigen::LLT<Square> llt(m);
 
-  while (stats_.iterations < config_.max_iterations) {
+  while (iterations < config_.max_iterations) {
     const Terms& t = terms_[static_cast<std::size_t>(current)];
-    gradient = lambda2 * (q - q_prev);
-    hessian = Square::Identity(n, n) * lambda2;
-    for (int i = 0; i < term_count_; ++i) {
-      const auto k = static_cast<std::size_t>(i);
+    for (int a = 0; a < m; ++a) {
+      const int ja = b.joints[static_cast<std::size_t>(a)];
+      gradient[a] = lambda2 * (q[ja] - q_prev[ja]);
+      for (int c = 0; c < m; ++c) hessian(a, c) = a == c ? lambda2 : 0.0;
+    }
+    for (int i = 0; i < b.term_count; ++i) {
+      const auto k = static_cast<std::size_t>(b.terms[static_cast<std::size_t>(i)]);
       const double w = t.weight[k];
-      gradient.noalias() += w * (t.jacobian[k].transpose() * t.residual[k]);
-      hessian.noalias() += w * (t.jacobian[k].transpose() * t.jacobian[k]);
+      const PointJacobian& jac = t.jacobian[k];
+      for (int a = 0; a < m; ++a) {
+        const auto ca = jac.col(b.joints[static_cast<std::size_t>(a)]);
+        gradient[a] += w * ca.dot(t.residual[k]);
+        for (int c = 0; c <= a; ++c) {
+          hessian(a, c) += w * ca.dot(jac.col(b.joints[static_cast<std::size_t>(c)]));
+        }
+      }
+    }
+    for (int a = 0; a < m; ++a) {
+      for (int c = 0; c < a; ++c) hessian(c, a) = hessian(a, c);
     }
     // Joints on a bound with the gradient pushing outward stay there this iteration.
     int free_count = 0;
     double projected = 0.0;
-    for (int j = 0; j < n; ++j) {
-      const bool at_lower = q[j] <= lo[j] && gradient[j] > 0.0;
-      const bool at_upper = q[j] >= hi[j] && gradient[j] < 0.0;
+    for (int a = 0; a < m; ++a) {
+      const int j = b.joints[static_cast<std::size_t>(a)];
+      const bool at_lower = q[j] <= lo[j] && gradient[a] > 0.0;
+      const bool at_upper = q[j] >= hi[j] && gradient[a] < 0.0;
       if (at_lower || at_upper) continue;
-      free_index[static_cast<std::size_t>(free_count++)] = j;
-      projected = std::max(projected, std::abs(gradient[j]));
+      free_index[static_cast<std::size_t>(free_count++)] = a;
+      projected = std::max(projected, std::abs(gradient[a]));
     }
     if (free_count == 0 || projected < config_.gradient_tolerance) {
       stop = StopReason::kConverged;
@@ -251,61 +404,62 @@ bool VectorRetargeter::solve(const HandConfig& q_start, const HandConfig& q_prev
     reduced.resize(free_count, free_count);
     reduced_rhs.resize(free_count);
     for (int a = 0; a < free_count; ++a) {
-      const int ja = free_index[static_cast<std::size_t>(a)];
-      reduced_rhs[a] = -gradient[ja];
-      for (int b = 0; b < free_count; ++b) {
-        reduced(a, b) = hessian(ja, free_index[static_cast<std::size_t>(b)]);
+      const int ia = free_index[static_cast<std::size_t>(a)];
+      reduced_rhs[a] = -gradient[ia];
+      for (int c = 0; c < free_count; ++c) {
+        reduced(a, c) = hessian(ia, free_index[static_cast<std::size_t>(c)]);
       }
     }
+    // Newton decrement of the Gauss-Newton model: what a full step could still win.
+    if (solve_damped(reduced, 0.0, reduced_rhs, llt, work, step) &&
+        0.5 * step.dot(reduced_rhs) < config_.value_tolerance) {
+      stop = StopReason::kConverged;
+      break;
+    }
     bool accepted = false;
-    bool tiny_step = false;
-    while (stats_.iterations < config_.max_iterations) {
-      ++stats_.iterations;
-      Square damped = reduced;
-      damped.diagonal().array() += damping;
-      llt.compute(damped);
-      if (llt.info() != Eigen::Success) {
-        damping *= 10.0;
+    bool done = false;
+    while (iterations < config_.max_iterations) {
+      ++iterations;
+      if (!solve_damped(reduced, damping, reduced_rhs, llt, work, step)) {
+        damping = std::max(10.0 * damping, 1e-12);
         continue;
       }
-      const HandConfig step = llt.solve(reduced_rhs);
-      HandConfig trial = q;
+      trial = q;
+      double moved = 0.0;
       for (int a = 0; a < free_count; ++a) {
-        const int j = free_index[static_cast<std::size_t>(a)];
+        const int j = b.joints[static_cast<std::size_t>(free_index[static_cast<std::size_t>(a)])];
         trial[j] = std::clamp(q[j] + step[a], lo[j], hi[j]);
+        moved = std::max(moved, std::abs(trial[j] - q[j]));
       }
-      const double moved = (trial - q).cwiseAbs().maxCoeff();
+      if (moved < config_.step_tolerance) {  // q is optimal to the step tolerance
+        stop = StopReason::kConverged;
+        done = true;
+        break;
+      }
       Terms& next = terms_[static_cast<std::size_t>(1 - current)];
       ++stats_.evaluations;
-      if (evaluate(trial, q_prev, true, next) && next.value < t.value) {
+      if (evaluate_block(b, trial, q_prev, next) && next.value < t.value) {
         accepted = true;
-        tiny_step =
-            moved < config_.step_tolerance || t.value - next.value < config_.value_tolerance;
+        done = t.value - next.value < config_.value_tolerance;
         q = trial;
         current = 1 - current;
         damping = std::max(damping * (1.0 / 3.0), 1e-12);
-        break;
-      }
-      if (moved < config_.step_tolerance) {
-        tiny_step = true;
+        if (done) stop = StopReason::kConverged;
         break;
       }
       damping *= 4.0;
-      if (monotonic_now() - started > budget) break;
+      if (out_of_time(deadline)) break;
     }
-    if (tiny_step) {
-      stop = accepted ? StopReason::kConverged : StopReason::kNoDecrease;
-      break;
-    }
-    if (monotonic_now() - started > budget) {
+    if (done) break;
+    if (!accepted && iterations >= config_.max_iterations) break;
+    if (out_of_time(deadline)) {
       stop = StopReason::kTimeCap;
       break;
     }
   }
-  stats_.objective = terms_[static_cast<std::size_t>(current)].value;
+  value = terms_[static_cast<std::size_t>(current)].value;
   stats_.stop = stop;
-  q_out = q;
-  return true;
+  stats_.iterations = std::max(stats_.iterations, iterations);
 }
 
 bool VectorRetargeter::retarget(const hand::HandPoints& keypoints, HandConfig& q_out) {

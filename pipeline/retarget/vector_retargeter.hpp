@@ -14,9 +14,14 @@
 //
 // Solver: projected Levenberg-Marquardt on the Huber terms' reweighted Gauss-Newton model
 // (weights h'(d)/d, which majorise the Huber loss), with the bound-active joints frozen per
-// iteration, steps clipped to the box and accepted only on decrease. Iteration and time caps;
-// everything after configure() is allocation-free.
+// iteration, steps clipped to the box and accepted only on decrease. E is a sum over blocks of
+// joints that share no term (the smoothness term and the box are per joint), so configure()
+// splits the joints into those blocks (one per finger for palm-to-tip vectors; pinch terms tie
+// the thumb to the fingers) and each block is minimised on its own, evaluating only its own
+// chains: a finger that has converged costs nothing more. Iteration and time caps; everything
+// after configure() is allocation-free.
 
+#include "firmware_like/clock.hpp"
 #include "firmware_like/status.hpp"
 #include "pipeline/hand/hand_landmarks.hpp"
 #include "pipeline/kinematics/spec.hpp"
@@ -33,16 +38,15 @@ namespace ace::retarget {
 inline constexpr int kMaxVectors = 12;  // vectors plus pinch pairs
 
 enum class StopReason : std::uint8_t {
-  kConverged,     // step or projected gradient below tolerance
-  kNoDecrease,    // no damped step decreases E any more (at the optimum to rounding)
+  kConverged,     // step, predicted decrease or projected gradient below tolerance
   kIterationCap,  // max_iterations reached
   kTimeCap,       // time_budget_us reached
   kInvalidInput,  // non-finite keypoints or start; the output is the previous solution
 };
 
 struct SolveStats {
-  int iterations = 0;
-  int evaluations = 0;
+  int iterations = 0;   // the largest iteration count of any block
+  int evaluations = 0;  // block evaluations, summed
   double objective = 0.0;
   StopReason stop = StopReason::kConverged;
 };
@@ -83,6 +87,7 @@ class VectorRetargeter {
   const std::string& joint_name(int j) const { return kinematics_.joint_name(j); }
   const RetargetConfig& config() const { return config_; }
   const SolveStats& last_stats() const { return stats_; }
+  int block_count() const { return block_count_; }
   HandKinematics& kinematics() { return kinematics_; }
 
  private:
@@ -94,6 +99,26 @@ class VectorRetargeter {
     double value = 0.0;
   };
   bool evaluate(const HandConfig& q, const HandConfig& q_prev, bool with_jacobian, Terms& t);
+  // Joints that share terms, the terms and the frames they need.
+  struct Block {
+    int joint_count = 0;
+    std::array<int, kMaxHandJoints> joints{};
+    int term_count = 0;
+    std::array<int, kMaxVectors> terms{};
+    int point_count = 0;
+    std::array<int, kMaxHandPoints> points{};
+  };
+  void build_blocks();
+  // The block's part of E (its terms, its joints' smoothness) into t.value.
+  bool evaluate_block(const Block& b, const HandConfig& q, const HandConfig& q_prev, Terms& t);
+  void term(int k, bool with_jacobian, Terms& t) const;
+  // Minimises the block's part of E in place (only the block's joints of q change).
+  void solve_block(const Block& b, HandConfig& q, const HandConfig& q_prev, Nanos deadline,
+                   bool first, double& value);
+  // Reading the clock costs about as much as a block iteration, so it is read every
+  // kClockEvery calls: the time cap is overrun by at most that many block iterations.
+  static constexpr int kClockEvery = 4;
+  bool out_of_time(Nanos deadline);
 
   RetargetConfig config_;
   HandKinematics kinematics_;
@@ -109,6 +134,9 @@ class VectorRetargeter {
   std::array<Eigen::Vector3d, kMaxHandPoints> positions_{};
   std::array<PointJacobian, kMaxHandPoints> point_jacobians_{};
   std::array<Terms, 2> terms_{};
+  std::array<Block, kMaxHandJoints> blocks_{};
+  int block_count_ = 0;
+  int clock_countdown_ = 0;
   HandConfig q_prev_;
   bool have_prev_ = false;
   SolveStats stats_;

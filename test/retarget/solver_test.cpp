@@ -27,6 +27,7 @@ RetargetConfig exact_config(Hand h) {
   RetargetConfig c = hand_config(h);
   c.smoothness = 0.0;
   c.max_iterations = 200;
+  c.value_tolerance = 1e-15;
   c.time_budget_us = 1e6;  // no time cap in these tests: the machine may be loaded
   return c;
 }
@@ -184,7 +185,7 @@ TEST(Solver, TimeCapStopsEarlyWithAFeasibleBetterIterate) {
   HandConfig q;
   CHECK_TRUE(r->solve(start, start, q));
   CHECK_TRUE(r->last_stats().stop == StopReason::kTimeCap);
-  CHECK_TRUE(r->last_stats().iterations <= 2);
+  CHECK_TRUE(r->last_stats().iterations <= 4);  // the clock is read every 4 iterations
   CHECK_TRUE(r->last_stats().objective <= e0);
   for (int j = 0; j < r->dof(); ++j) CHECK_TRUE(q[j] >= r->lower()[j] && q[j] <= r->upper()[j]);
 }
