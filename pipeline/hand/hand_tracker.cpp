@@ -48,8 +48,7 @@ Status HandTracker::configure(const std::string& model_dir, ModelVariant variant
   Status checks[] = {
       check_input(palm_, kPalmInputSize, palm_file),
       check_input(landmark_, kLandmarkInputSize, lm_file),
-      find(palm_, "Identity", kPalmAnchorCount * kPalmValuesPerAnchor, palm_file,
-           palm_regressors_),
+      find(palm_, "Identity", kPalmAnchorCount * kPalmValuesPerAnchor, palm_file, palm_regressors_),
       find(palm_, "Identity_1", kPalmAnchorCount, palm_file, palm_scores_),
       find(landmark_, "Identity", 3 * kHandLandmarks, lm_file, lm_screen_),
       find(landmark_, "Identity_1", 1, lm_file, lm_presence_),
@@ -115,8 +114,7 @@ bool HandTracker::process(const RgbImageView& image, Nanos capture_stamp, HandRe
   next_roi_ = roi_from_landmarks(xy_);
   tracking_ = true;
   // Without mirroring MediaPipe's label is the opposite of the physical side.
-  const HandLabel physical_label =
-      side_ == HandSide::kRight ? HandLabel::kRight : HandLabel::kLeft;
+  const HandLabel physical_label = side_ == HandSide::kRight ? HandLabel::kRight : HandLabel::kLeft;
   const HandLabel wanted =
       options_.mirrored_image
           ? physical_label

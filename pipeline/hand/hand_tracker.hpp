@@ -37,13 +37,13 @@ struct HandResult {
   bool hand_present = false;  // the landmark model's presence passed min_tracking
   bool side_matches = false;  // present and labelled as the configured side
   bool ran_detection = false;
-  float palm_score = 0;        // best palm this frame (0 when detection did not run or found none)
-  float presence = 0;          // landmark model's hand flag
-  float handedness = 0;        // model output: probability of MediaPipe's "Left" label
-  RotatedRect roi;             // the ROI the landmarks were computed in
-  HandPoints image{};          // pixels of the input image; z in the same scale
-  HandPoints world{};          // metres, hand-centred, camera-aligned axes
-  HandPoints wrist{};          // wrist frame and operator-to-MANO rotation (metres)
+  float palm_score = 0;  // best palm this frame (0 when detection did not run or found none)
+  float presence = 0;    // landmark model's hand flag
+  float handedness = 0;  // model output: probability of MediaPipe's "Left" label
+  RotatedRect roi;       // the ROI the landmarks were computed in
+  HandPoints image{};    // pixels of the input image; z in the same scale
+  HandPoints world{};    // metres, hand-centred, camera-aligned axes
+  HandPoints wrist{};    // wrist frame and operator-to-MANO rotation (metres)
   bool wrist_valid = false;
 };
 

@@ -20,7 +20,9 @@ std::string shell_quote(const std::string& s) {
 
 }  // namespace
 
-VideoFrames::~VideoFrames() { close(); }
+VideoFrames::~VideoFrames() {
+  close();
+}
 
 void VideoFrames::close() {
   if (pipe_ != nullptr) pclose(pipe_);
@@ -30,9 +32,10 @@ void VideoFrames::close() {
 
 Status VideoFrames::open(const std::string& path) {
   close();
-  const std::string probe = "ffprobe -v error -select_streams v:0 -show_entries stream=width,height "
-                            "-of csv=p=0:s=x " +
-                            shell_quote(path) + " 2>/dev/null";
+  const std::string probe =
+      "ffprobe -v error -select_streams v:0 -show_entries stream=width,height "
+      "-of csv=p=0:s=x " +
+      shell_quote(path) + " 2>/dev/null";
   std::FILE* p = popen(probe.c_str(), "r");
   if (p == nullptr) return Status::error("video " + path + ": cannot run ffprobe");
   std::array<char, 64> line{};
@@ -41,7 +44,8 @@ Status VideoFrames::open(const std::string& path) {
   int w = 0, h = 0;
   if (!got || rc != 0 || std::sscanf(line.data(), "%dx%d", &w, &h) != 2 || w <= 0 || h <= 0 ||
       w > 16384 || h > 16384) {
-    return Status::error("video " + path + ": ffprobe found no video stream (is ffmpeg installed?)");
+    return Status::error("video " + path +
+                         ": ffprobe found no video stream (is ffmpeg installed?)");
   }
   const std::string decode = "ffmpeg -nostdin -v error -i " + shell_quote(path) +
                              " -f rawvideo -pix_fmt rgb24 - 2>/dev/null";

@@ -8,7 +8,9 @@ namespace {
 constexpr float kRightToMano[3][3] = {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}};
 constexpr float kLeftToMano[3][3] = {{0, 0, -1}, {1, 0, 0}, {0, -1, 0}};
 
-Eigen::Vector3f vec(const Point3& p) { return {p.x, p.y, p.z}; }
+Eigen::Vector3f vec(const Point3& p) {
+  return {p.x, p.y, p.z};
+}
 
 }  // namespace
 

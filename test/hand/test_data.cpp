@@ -37,13 +37,19 @@ bool inference_available(const std::string& test) {
   return false;
 }
 
-bool hand_crop_224(std::vector<std::uint8_t>& rgb, std::string& why) {
+std::string reference_video(std::string& why) {
   const std::string video =
       env_or("ACE_SHARED_DIR", "../shared") + "/reference/media/human_hand_video.mp4";
   if (!exists(video)) {
-    why = video + " not found (set ACE_SHARED_DIR)";
-    return false;
+    why = video + " not found (set ACE_SHARED_DIR to the folder holding reference/media/)";
+    return "";
   }
+  return video;
+}
+
+bool hand_crop_224(std::vector<std::uint8_t>& rgb, std::string& why) {
+  const std::string video = reference_video(why);
+  if (video.empty()) return false;
   // Frame 310 at 30 fps; the 440x440 square at (515,60) of the 1280x720 frame holds the hand.
   const std::string command = "ffmpeg -nostdin -v error -ss 10.333 -i '" + video +
                               "' -frames:v 1 -vf crop=440:440:515:60,scale=224:224 "

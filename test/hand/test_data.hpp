@@ -18,6 +18,10 @@ void skip_because(const std::string& test, const std::string& what);
 // True when this build can run inference; otherwise prints the skip notice for `test`.
 bool inference_available(const std::string& test);
 
+// Path of the shared reference video (a real right hand, 1280x720, 621 frames), or "" with
+// `why` set when it is missing.
+std::string reference_video(std::string& why);
+
 // A 224x224 RGB crop around the hand in frame 310 of the reference video (right hand, palm
 // to the camera, fingers up). False with `why` set when the video or ffmpeg is missing.
 bool hand_crop_224(std::vector<std::uint8_t>& rgb, std::string& why);

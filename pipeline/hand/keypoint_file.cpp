@@ -1,0 +1,138 @@
+#include "pipeline/hand/keypoint_file.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string_view>
+
+namespace ace::hand {
+namespace {
+
+void append_points(std::string& line, const HandPoints& pts) {
+  char buf[48];
+  for (const Point3& p : pts) {
+    const int n = std::snprintf(buf, sizeof buf, ",%.6g,%.6g,%.6g", p.x, p.y, p.z);
+    line.append(buf, static_cast<std::size_t>(n));
+  }
+}
+
+void append_names(std::string& line, char prefix) {
+  for (int i = 0; i < kHandLandmarks; ++i) {
+    for (const char axis : {'x', 'y', 'z'}) {
+      line += ',';
+      line += prefix;
+      line += std::to_string(i);
+      line += axis;
+    }
+  }
+}
+
+std::string_view next_field(std::string_view& line) {
+  const std::size_t comma = line.find(',');
+  const std::string_view f = line.substr(0, comma);
+  line = comma == std::string_view::npos ? std::string_view{} : line.substr(comma + 1);
+  return f;
+}
+
+template <class T>
+bool parse_number(std::string_view f, T& v) {
+  if (f.empty()) return false;
+  const auto [ptr, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
+  if (ec != std::errc() || ptr != f.data() + f.size()) return false;
+  if constexpr (std::is_floating_point_v<T>) return std::isfinite(v);
+  return true;
+}
+
+bool parse_flag(std::string_view f, bool& v) {
+  int i = 0;
+  if (!parse_number(f, i) || (i != 0 && i != 1)) return false;
+  v = i == 1;
+  return true;
+}
+
+bool parse_points(std::string_view& line, HandPoints& pts) {
+  for (Point3& p : pts) {
+    if (!parse_number(next_field(line), p.x) || !parse_number(next_field(line), p.y) ||
+        !parse_number(next_field(line), p.z)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+KeypointRecord record_from(const HandResult& r, int frame, double t_s) {
+  KeypointRecord k;
+  k.frame = frame;
+  k.t_s = t_s;
+  k.hand = r.hand_present;
+  k.presence = r.presence;
+  k.handedness = r.handedness;
+  if (r.hand_present) {
+    k.wrist_valid = r.wrist_valid;
+    if (r.wrist_valid) k.wrist = r.wrist;
+    k.world = r.world;
+    k.image = r.image;
+  }
+  return k;
+}
+
+std::string keypoint_file_header() {
+  std::string line = "#frame,t_s,hand,presence,handedness,wrist_valid";
+  append_names(line, 'k');
+  append_names(line, 'w');
+  append_names(line, 'i');
+  return line + "\n";
+}
+
+std::string format_keypoint_record(const KeypointRecord& r) {
+  char buf[128];
+  const int n = std::snprintf(buf, sizeof buf, "%d,%.6f,%d,%.6g,%.6g,%d", r.frame, r.t_s,
+                              r.hand ? 1 : 0, r.presence, r.handedness, r.wrist_valid ? 1 : 0);
+  std::string line(buf, static_cast<std::size_t>(n));
+  append_points(line, r.wrist);
+  append_points(line, r.world);
+  append_points(line, r.image);
+  return line + "\n";
+}
+
+Status parse_keypoint_file(const std::string& text, std::vector<KeypointRecord>& out) {
+  out.clear();
+  std::string_view rest = text;
+  std::size_t line_no = 0;
+  while (!rest.empty()) {
+    const std::size_t nl = rest.find('\n');
+    std::string_view line = rest.substr(0, nl);
+    rest = nl == std::string_view::npos ? std::string_view{} : rest.substr(nl + 1);
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (line.empty() || line.front() == '#') continue;
+    const std::string where = "keypoint file line " + std::to_string(line_no) + ": ";
+    KeypointRecord r;
+    if (!parse_number(next_field(line), r.frame) || !parse_number(next_field(line), r.t_s) ||
+        !parse_flag(next_field(line), r.hand) || !parse_number(next_field(line), r.presence) ||
+        !parse_number(next_field(line), r.handedness) ||
+        !parse_flag(next_field(line), r.wrist_valid)) {
+      return Status::error(where + "expected frame,t_s,hand,presence,handedness,wrist_valid");
+    }
+    if (!parse_points(line, r.wrist) || !parse_points(line, r.world) ||
+        !parse_points(line, r.image)) {
+      return Status::error(where + "expected 3 x 63 finite numbers after the scores");
+    }
+    if (!line.empty()) return Status::error(where + "unexpected extra fields");
+    out.push_back(r);
+  }
+  return Status::ok();
+}
+
+Status load_keypoint_file(const std::string& path, std::vector<KeypointRecord>& out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Status::error("cannot open " + path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return std::move(parse_keypoint_file(text.str(), out)).context(path);
+}
+
+}  // namespace ace::hand
