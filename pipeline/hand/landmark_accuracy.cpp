@@ -1,5 +1,6 @@
 #include "pipeline/hand/landmark_accuracy.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ace::hand {
@@ -20,8 +21,12 @@ void LandmarkAccuracy::add(const HandResult& mine, const ReferenceFrame& ref, in
     const double wz = mine.world[i].z - ref.world[i].z;
     mm += 1000.0 * std::sqrt(wx * wx + wy * wy + wz * wz);
   }
-  px_sum += px / kHandLandmarks;
-  world_mm_sum += mm / kHandLandmarks;
+  px /= kHandLandmarks;
+  mm /= kHandLandmarks;
+  px_sum += px;
+  world_mm_sum += mm;
+  worst_px = std::max(worst_px, px);
+  worst_world_mm = std::max(worst_world_mm, mm);
 }
 
 }  // namespace ace::hand

@@ -14,6 +14,8 @@ struct LandmarkAccuracy {
   int compared = 0;  // frames where both found a hand
   double px_sum = 0;
   double world_mm_sum = 0;
+  double worst_px = 0;  // the largest per-frame mean
+  double worst_world_mm = 0;
 
   void add(const HandResult& mine, const ReferenceFrame& ref, int width, int height);
   double mean_px() const { return compared > 0 ? px_sum / compared : 0; }

@@ -6,3 +6,13 @@ ifeq ($(CROSS),)
     LIB_LDLIBS += -lXNNPACK -lpthreadpool
   endif
 endif
+# The OpenCV dnn cross-check backend (pipeline/hand/opencv_net.cpp) needs libopencv-dnn-dev;
+# without the header it compiles a stub that reports the missing library.
+ifeq ($(CROSS),)
+  ifeq ($(shell pkg-config --exists opencv4 && echo yes),yes)
+    ifneq ($(wildcard /usr/include/opencv4/opencv2/dnn.hpp),)
+      CPPFLAGS += $(patsubst -I%,-isystem %,$(shell pkg-config --cflags-only-I opencv4))
+      LIB_LDLIBS += -lopencv_dnn -lopencv_core
+    endif
+  endif
+endif

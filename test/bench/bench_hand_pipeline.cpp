@@ -1,0 +1,124 @@
+// Bench `hand_pipeline`: the whole hand tracker (warp, models, decoding, ROI) on the frames of
+// the reference video, one thread unless stated.
+//   tracking_frame_ms   median per-frame time while the hand is tracked (landmark model only)
+//   detection_frame_ms  median per-frame time of a frame that runs palm detection first
+//                       (forced with reset() on every 10th frame)
+//   video_fps           frames per second of tracker time over the whole video (decoding by
+//                       ffmpeg excluded; it runs in another process)
+//   tracking_frame_2t_ms, tracking_frame_lite_ms for information on the same frames.
+// ACE_BENCH_QUICK=1 uses the first 60 frames. Needs scripts/fetch-models and the shared video
+// (ACE_SHARED_DIR, default ../shared).
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "pipeline/hand/hand_tracker.hpp"
+#include "pipeline/hand/video_frames.hpp"
+#include "test/bench/bench_json.hpp"
+
+namespace {
+
+std::string env_or(const char* name, const char* fallback) {
+  const char* v = std::getenv(name);
+  return v != nullptr && *v != '\0' ? v : fallback;
+}
+
+double now_ms() {
+  return std::chrono::duration<double, std::milli>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+struct Run {
+  std::vector<double> tracking_ms;
+  std::vector<double> detection_ms;
+  double total_ms = 0;
+  int frames = 0;
+  int with_hand = 0;
+};
+
+// Plays the video through a tracker; every `force_every`-th frame (0: never) first forgets the
+// hand so that it runs palm detection.
+bool play(const std::string& video_path, ace::hand::ModelVariant variant, int threads,
+          int max_frames, int force_every, Run& run) {
+  ace::hand::HandTracker tracker;
+  ace::hand::HandTrackerOptions options;
+  options.threads = threads;
+  const ace::Status s = tracker.configure(env_or("ACE_MODEL_DIR", "build/models"), variant,
+                                          ace::hand::HandSide::kRight, options);
+  if (!s) {
+    std::fprintf(stderr, "bench_hand_pipeline: %s (run scripts/fetch-models)\n",
+                 s.message().c_str());
+    return false;
+  }
+  ace::hand::VideoFrames video;
+  if (const ace::Status vs = video.open(video_path); !vs) {
+    std::fprintf(stderr, "bench_hand_pipeline: %s\n", vs.message().c_str());
+    return false;
+  }
+  ace::hand::HandResult result;
+  // Warm-up on the first frame (XNNPACK packs weights and touches its buffers on first use).
+  if (!video.next()) return false;
+  for (int i = 0; i < 3; ++i) {
+    tracker.reset();
+    (void)tracker.process(video.frame(), 0, result);
+  }
+  tracker.reset();
+  int index = 0;
+  do {
+    if (force_every > 0 && index > 0 && index % force_every == 0) tracker.reset();
+    const double t0 = now_ms();
+    if (!tracker.process(video.frame(), index, result)) return false;
+    const double ms = now_ms() - t0;
+    run.total_ms += ms;
+    (result.ran_detection ? run.detection_ms : run.tracking_ms).push_back(ms);
+    run.with_hand += result.hand_present ? 1 : 0;
+    ++run.frames;
+    ++index;
+  } while (index < max_frames && video.next());
+  return true;
+}
+
+}  // namespace
+
+int main() {
+  const bool quick = env_or("ACE_BENCH_QUICK", "0") == "1";
+  const std::string video =
+      env_or("ACE_SHARED_DIR", "../shared") + "/reference/media/human_hand_video.mp4";
+  if (std::FILE* f = std::fopen(video.c_str(), "rb"); f != nullptr) {
+    std::fclose(f);
+  } else {
+    std::fprintf(stderr, "bench_hand_pipeline: %s not found (set ACE_SHARED_DIR)\n", video.c_str());
+    return 1;
+  }
+  const int max_frames = quick ? 60 : 1 << 30;
+  using ace::hand::ModelVariant;
+
+  Run plain;
+  if (!play(video, ModelVariant::kFull, 1, max_frames, 0, plain)) return 1;
+  Run forced;
+  if (!play(video, ModelVariant::kFull, 1, max_frames, 10, forced)) return 1;
+  std::printf("(info) %d frames, hand in %d; %zu forced detections\n", plain.frames,
+              plain.with_hand, forced.detection_ms.size());
+  ace::bench::emit("hand_pipeline", "tracking_frame_ms", ace::bench::median(plain.tracking_ms),
+                   "ms");
+  ace::bench::emit("hand_pipeline", "detection_frame_ms", ace::bench::median(forced.detection_ms),
+                   "ms");
+  ace::bench::emit("hand_pipeline", "video_fps", 1000.0 * plain.frames / plain.total_ms, "fps");
+
+  Run two, lite;
+  if (play(video, ModelVariant::kFull, 2, max_frames, 0, two)) {
+    ace::bench::emit("hand_pipeline", "tracking_frame_2t_ms", ace::bench::median(two.tracking_ms),
+                     "ms");
+  }
+  if (play(video, ModelVariant::kLite, 1, max_frames, 10, lite)) {
+    ace::bench::emit("hand_pipeline", "tracking_frame_lite_ms",
+                     ace::bench::median(lite.tracking_ms), "ms");
+    std::printf("(info) lite detection frame median %.2f ms\n",
+                ace::bench::median(lite.detection_ms));
+  }
+  return 0;
+}
