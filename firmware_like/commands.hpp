@@ -14,5 +14,6 @@ int emu(int argc, char** argv, int first);
 int calib(int argc, char** argv, int first);
 int episode(int argc, char** argv, int first);
 int replay(int argc, char** argv, int first);
+int hand(int argc, char** argv, int first);
 
 }  // namespace ace::cmd
