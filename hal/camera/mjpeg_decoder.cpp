@@ -4,7 +4,6 @@
 #define ACE_CAMERA_HAVE_OPENCV 1
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #endif
 
 #include <string>
@@ -50,9 +49,11 @@ Status MjpegDecoder::open(int width, int height) {
 
 DecodeResult MjpegDecoder::decode(const std::uint8_t* jpeg, std::size_t bytes, MutablePlaneView dst,
                                   bool bgr) noexcept {
-  if (impl_->width == 0 || jpeg == nullptr || bytes < 4) return DecodeResult::Corrupt;
-  // Reject non-JPEG data before libjpeg sees it: SOI marker first.
-  if (jpeg[0] != 0xFF || jpeg[1] != 0xD8) return DecodeResult::Corrupt;
+  if (impl_->width == 0) return DecodeResult::Corrupt;
+  JpegInfo info;
+  last_check_ = parse_jpeg_header(jpeg, bytes, info);
+  if (last_check_ != JpegCheck::Ok) return DecodeResult::Corrupt;
+  if (info.width != impl_->width || info.height != impl_->height) return DecodeResult::WrongSize;
   const std::size_t row = static_cast<std::size_t>(impl_->width) * 3;
   if (dst.stride < static_cast<int>(row) ||
       static_cast<std::size_t>(dst.stride) * static_cast<std::size_t>(impl_->height - 1) + row >
@@ -60,7 +61,8 @@ DecodeResult MjpegDecoder::decode(const std::uint8_t* jpeg, std::size_t bytes, M
     return DecodeResult::WrongSize;
   }
   try {
-    const cv::Mat in(1, static_cast<int>(bytes), CV_8UC1, const_cast<std::uint8_t*>(jpeg));
+    // Padding after EOI (some cameras send whole transfer sizes) is left out.
+    const cv::Mat in(1, static_cast<int>(info.end), CV_8UC1, const_cast<std::uint8_t*>(jpeg));
     cv::Mat& out = impl_->decoded;
     cv::imdecode(in, cv::IMREAD_COLOR, &out);
     if (out.empty()) return DecodeResult::Corrupt;
@@ -73,7 +75,16 @@ DecodeResult MjpegDecoder::decode(const std::uint8_t* jpeg, std::size_t bytes, M
     if (bgr) {
       out.copyTo(target);
     } else {
-      cv::cvtColor(out, target, cv::COLOR_BGR2RGB);
+      // A plain loop rather than cvtColor: no OpenCV worker threads on the vision thread.
+      for (int y = 0; y < impl_->height; ++y) {
+        const std::uint8_t* s = out.ptr<std::uint8_t>(y);
+        std::uint8_t* d = dst.data + static_cast<std::size_t>(y) * dst.stride;
+        for (int x = 0; x < impl_->width; ++x, s += 3, d += 3) {
+          d[0] = s[2];
+          d[1] = s[1];
+          d[2] = s[0];
+        }
+      }
     }
   } catch (...) {
     return DecodeResult::Corrupt;
