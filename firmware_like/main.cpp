@@ -11,6 +11,7 @@ namespace {
 constexpr ace::cmd::Command kCommands[] = {
     {"run", "run the pipeline executive on the built-in demo rig", ace::cmd::run},
     {"calib", "calibrate the exoskeleton (ace calib exo)", ace::cmd::calib},
+    {"camera", "find cameras, show their modes, grab frames (ace camera --help)", ace::cmd::camera},
     {"emu", "emulate a device: servo bus, robots, hand (ace emu --help)", ace::cmd::emu},
 };
 

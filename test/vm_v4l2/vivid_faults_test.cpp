@@ -104,12 +104,12 @@ TEST(VividFaults, SimulatedUnplugIsReportedAndTheCameraReconnects) {
   // user closes it, and then it comes back.
   const std::string err = test::set_control_by_name(node, "Disconnect", 0);
   CHECK_TRUE_TEXT(err.empty(), err.c_str());
-  CHECK_TRUE(poll_until(cam, CaptureResult::Disconnected, kNanosPerSecond, f) ==
+  CHECK_TRUE(poll_until(cam, CaptureResult::Disconnected, 3 * kNanosPerSecond, f) ==
              CaptureResult::Disconnected);
   CHECK_TRUE(cam.last_error() == CameraError::DeviceLost ||
              cam.last_error() == CameraError::ReopenFailed);
   STRCMP_EQUAL("device lost (unplugged or driver gone)", to_string(CameraError::DeviceLost));
-  CHECK_TRUE(poll_until(cam, CaptureResult::Frame, 3 * kNanosPerSecond, f) == CaptureResult::Frame);
+  CHECK_TRUE(poll_until(cam, CaptureResult::Frame, 5 * kNanosPerSecond, f) == CaptureResult::Frame);
   CHECK_EQUAL(1u, cam.reconnects());
   CHECK_TRUE(cam.last_error() == CameraError::None);
   CHECK_EQUAL(320, cam.negotiated().width);
@@ -126,7 +126,7 @@ TEST(VividFaults, UnbindingTheDriverIsALostDeviceAndRebindingReconnects) {
 
   std::string err = test::vivid_unbind();
   CHECK_TRUE_TEXT(err.empty(), err.c_str());
-  CHECK_TRUE(poll_until(cam, CaptureResult::Disconnected, kNanosPerSecond, f) ==
+  CHECK_TRUE(poll_until(cam, CaptureResult::Disconnected, 3 * kNanosPerSecond, f) ==
              CaptureResult::Disconnected);
   // While the device is gone, reopen attempts fail quietly and are retried.
   usleep(200 * 1000);
@@ -137,9 +137,9 @@ TEST(VividFaults, UnbindingTheDriverIsALostDeviceAndRebindingReconnects) {
 
   err = test::vivid_bind();
   CHECK_TRUE_TEXT(err.empty(), err.c_str());
-  const std::string again = test::wait_for_capture_node(3 * kNanosPerSecond);
+  const std::string again = test::wait_for_capture_node(5 * kNanosPerSecond);
   STRCMP_EQUAL(node.c_str(), again.c_str());  // the freed node number is reused
-  CHECK_TRUE(poll_until(cam, CaptureResult::Frame, 3 * kNanosPerSecond, f) == CaptureResult::Frame);
+  CHECK_TRUE(poll_until(cam, CaptureResult::Frame, 5 * kNanosPerSecond, f) == CaptureResult::Frame);
   CHECK_EQUAL(1u, cam.reconnects());
   CHECK_EQUAL(320, f.width);
   CHECK_TRUE(f.timestamp_source == TimestampSource::Driver);

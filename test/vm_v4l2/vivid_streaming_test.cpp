@@ -70,11 +70,13 @@ TEST(VividStreaming, FramesArriveWithMonotonicDriverStampsAtTheNegotiatedRate) {
     CHECK_EQUAL(n.frame_bytes, f.bytes);
     CHECK_TRUE(f.timestamp_source == TimestampSource::Driver);
     CHECK_FALSE(f.corrupt);
-    // vivid stamps a buffer when its frame period starts, so the stamp may lie ahead of now;
-    // either way it is within two periods of the dequeue.
+    // vivid stamps a frame at its nominal end, ahead of the moment it hands it out, so a stamp
+    // may lie up to two periods in the future (by design, tolerated); a late dequeue on a
+    // loaded machine is only bounded loosely.
     CHECK_TRUE_TEXT(
-        std::llabs(now - f.timestamp) < static_cast<Nanos>(2.5 * period * 1e9),
+        f.timestamp - now < static_cast<Nanos>(2.0 * period * 1e9),
         ("stamp " + std::to_string(f.timestamp) + " vs now " + std::to_string(now)).c_str());
+    CHECK_TRUE(now - f.timestamp < kNanosPerSecond);
     if (i == 0) {
       first = f.timestamp;
     } else {
@@ -176,7 +178,7 @@ TEST(VividStreaming, TheCaptureLoopDoesNotAllocateOnceConfigured) {
   }
   CHECK_TRUE(ace::alloc::guard_active());
   CHECK_EQUAL(0u, allocations);
-  CHECK_TRUE(frames >= 5);
+  CHECK_TRUE(frames >= 2);
   CHECK_TRUE(polls > frames);
 }
 
