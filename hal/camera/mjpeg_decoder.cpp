@@ -29,7 +29,6 @@ const char* to_string(DecodeResult result) noexcept {
 struct MjpegDecoder::Impl {
   int width = 0;
   int height = 0;
-  cv::Mat decoded;  // BGR, reused by imdecode while the size stays the same
 };
 
 MjpegDecoder::MjpegDecoder() : impl_(std::make_unique<Impl>()) {}
@@ -43,7 +42,6 @@ Status MjpegDecoder::open(int width, int height) {
   if (width <= 0 || height <= 0) return Status::error("MJPEG decoder: size must be positive");
   impl_->width = width;
   impl_->height = height;
-  impl_->decoded.create(height, width, CV_8UC3);
   return Status::ok();
 }
 
@@ -63,26 +61,21 @@ DecodeResult MjpegDecoder::decode(const std::uint8_t* jpeg, std::size_t bytes, M
   try {
     // Padding after EOI (some cameras send whole transfer sizes) is left out.
     const cv::Mat in(1, static_cast<int>(info.end), CV_8UC1, const_cast<std::uint8_t*>(jpeg));
-    cv::Mat& out = impl_->decoded;
-    cv::imdecode(in, cv::IMREAD_COLOR, &out);
-    if (out.empty()) return DecodeResult::Corrupt;
-    if (out.cols != impl_->width || out.rows != impl_->height || out.type() != CV_8UC3) {
-      impl_->decoded.create(impl_->height, impl_->width, CV_8UC3);
-      return DecodeResult::WrongSize;
-    }
+    // libjpeg decodes straight into the caller's buffer: imdecode keeps a destination whose
+    // size and type already match (orientation tags are ignored, so nothing rotates).
     cv::Mat target(impl_->height, impl_->width, CV_8UC3, dst.data,
                    static_cast<std::size_t>(dst.stride));
-    if (bgr) {
-      out.copyTo(target);
-    } else {
-      // A plain loop rather than cvtColor: no OpenCV worker threads on the vision thread.
+    cv::imdecode(in, cv::IMREAD_COLOR | cv::IMREAD_IGNORE_ORIENTATION, &target);
+    if (target.empty()) return DecodeResult::Corrupt;
+    if (target.data != dst.data) return DecodeResult::WrongSize;  // it had to reallocate
+    if (!bgr) {
+      // In place, and a plain loop rather than cvtColor: no OpenCV worker threads here.
       for (int y = 0; y < impl_->height; ++y) {
-        const std::uint8_t* s = out.ptr<std::uint8_t>(y);
         std::uint8_t* d = dst.data + static_cast<std::size_t>(y) * dst.stride;
-        for (int x = 0; x < impl_->width; ++x, s += 3, d += 3) {
-          d[0] = s[2];
-          d[1] = s[1];
-          d[2] = s[0];
+        for (int x = 0; x < impl_->width; ++x, d += 3) {
+          const std::uint8_t b = d[0];
+          d[0] = d[2];
+          d[2] = b;
         }
       }
     }

@@ -7,14 +7,27 @@ inline std::uint8_t clamp8(int v) noexcept {
   return static_cast<std::uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v));
 }
 
-inline void put(std::uint8_t* out, int c, int d, int e, bool bgr) noexcept {
+template <bool Bgr>
+inline void put(std::uint8_t* out, int c, int d, int e) noexcept {
   const int y = 298 * c + 128;
   const std::uint8_t r = clamp8((y + 409 * e) >> 8);
   const std::uint8_t g = clamp8((y - 100 * d - 208 * e) >> 8);
   const std::uint8_t b = clamp8((y + 516 * d) >> 8);
-  out[0] = bgr ? b : r;
+  out[0] = Bgr ? b : r;
   out[1] = g;
-  out[2] = bgr ? r : b;
+  out[2] = Bgr ? r : b;
+}
+
+// One row; the channel order is a template parameter so the inner loop has no branch.
+template <bool Bgr>
+void convert_row(const std::uint8_t* __restrict in, std::uint8_t* __restrict out,
+                 int width) noexcept {
+  for (int x = 0; x < width; x += 2, in += 4, out += 6) {
+    const int d = in[1] - 128;
+    const int e = in[3] - 128;
+    put<Bgr>(out, in[0] - 16, d, e);
+    put<Bgr>(out + 3, in[2] - 16, d, e);
+  }
 }
 
 bool fits(std::size_t bytes, int stride, int row_bytes, int height) noexcept {
@@ -36,11 +49,10 @@ bool yuyv_to_rgb24(PlaneView src, int width, int height, MutablePlaneView dst, b
   for (int row = 0; row < height; ++row) {
     const std::uint8_t* in = src.data + static_cast<std::size_t>(row) * src.stride;
     std::uint8_t* out = dst.data + static_cast<std::size_t>(row) * dst.stride;
-    for (int x = 0; x < width; x += 2, in += 4, out += 6) {
-      const int d = in[1] - 128;
-      const int e = in[3] - 128;
-      put(out, in[0] - 16, d, e, bgr);
-      put(out + 3, in[2] - 16, d, e, bgr);
+    if (bgr) {
+      convert_row<true>(in, out, width);
+    } else {
+      convert_row<false>(in, out, width);
     }
   }
   return true;
