@@ -13,6 +13,7 @@ constexpr ace::cmd::Command kCommands[] = {
     {"calib", "calibrate the exoskeleton (ace calib exo)", ace::cmd::calib},
     {"camera", "find cameras, show their modes, grab frames (ace camera --help)", ace::cmd::camera},
     {"emu", "emulate a device: servo bus, robots, hand (ace emu --help)", ace::cmd::emu},
+    {"episode", "summarize or check a recorded episode file", ace::cmd::episode},
 };
 
 void print_usage() {
