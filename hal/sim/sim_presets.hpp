@@ -20,6 +20,7 @@ struct SimPreset {
   const char* name;
   const char* model_path;  // relative to the robots folder's parent
   std::uint8_t hand_count;
+  double floor_z;  // [m] the floor in the model's base frame (humanoids: below the torso)
   const char* summary;
 };
 
