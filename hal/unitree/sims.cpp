@@ -33,7 +33,9 @@ void B1Sim::step(double dt) noexcept {
     ++counters_.commands;
     if (!silent) {
       b1::encode_high_state(state_, out);
-      (void)socket_.send_to(from, out);
+      if (corrupt_crc) out[out.size() - 1] ^= 0x5A;
+      (void)socket_.send_to(
+          from, std::span<const std::uint8_t>(out).first(truncate ? out.size() - 1 : out.size()));
     }
   }
   state_.mode = cmd_.mode;
@@ -62,6 +64,14 @@ Status Z1Sim::open(const net::Endpoint& listen) {
   return socket_.open(listen);
 }
 
+void Z1Sim::place(const std::array<float, z1::kJoints>& positions) noexcept {
+  for (std::size_t j = 0; j < z1::kJoints; ++j) {
+    state_.joints[j].position = positions[j];
+    state_.joints[j].velocity = 0;
+    cmd_.joints[j].position = positions[j];
+  }
+}
+
 void Z1Sim::step(double dt) noexcept {
   std::array<std::uint8_t, z1::kSendCmdLength + 64> buf;
   std::array<std::uint8_t, z1::kRecvStateLength> out;
@@ -79,9 +89,9 @@ void Z1Sim::step(double dt) noexcept {
     const bool supported = c.state == z1::FsmState::Passive || c.state == z1::FsmState::JointCtrl ||
                            c.state == z1::FsmState::LowCmd;
     // The controller passes through PASSIVE between control modes.
-    const bool allowed =
-        supported && (c.state == state_.state || c.state == z1::FsmState::Passive ||
-                      state_.state == z1::FsmState::Passive);
+    const bool allowed = supported && !(refuse_joint_ctrl && c.state == z1::FsmState::JointCtrl) &&
+                         (c.state == state_.state || c.state == z1::FsmState::Passive ||
+                          state_.state == z1::FsmState::Passive);
     if (allowed) {
       state_.state = c.state;
     } else {
@@ -89,8 +99,12 @@ void Z1Sim::step(double dt) noexcept {
     }
     cmd_ = c;
     if (!silent) {
+      for (std::size_t j = 0; j < z1::kJoints; ++j) {
+        state_.joints[j].motors[0].error = j == motor_error_joint ? motor_error : 0;
+      }
       z1::encode_recv_state(state_, out);
-      (void)socket_.send_to(from, out);
+      (void)socket_.send_to(
+          from, std::span<const std::uint8_t>(out).first(truncate ? out.size() - 1 : out.size()));
     }
   }
   for (std::size_t j = 0; j < z1::kJoints; ++j) {

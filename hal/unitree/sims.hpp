@@ -8,6 +8,12 @@
 // Z1: the controller's finite-state machine (PASSIVE, JOINTCTRL, LOWCMD; other requested states
 // are refused and reported as the current one), joints tracking their targets at a bounded
 // speed in JOINTCTRL and by the PD law in LOWCMD; nothing moves in PASSIVE.
+//
+// Fault injection (public fields, set between steps): `silent` stops answering; `truncate`
+// answers with datagrams one byte short; the B1's `corrupt_crc` flips a CRC byte; the Z1's
+// `refuse_joint_ctrl` keeps it out of JOINTCTRL, `motor_error` reports that error byte on the
+// first motor of `motor_error_joint`, and fall_passive() drops it to PASSIVE as the controller
+// does on its own faults.
 
 #include <array>
 #include <cstdint>
@@ -36,6 +42,8 @@ class B1Sim {
   const SimCounters& counters() const noexcept { return counters_; }
   const net::UdpSocket& socket() const noexcept { return socket_; }
   bool silent = false;  // fault injection: stop answering
+  bool truncate = false;
+  bool corrupt_crc = false;
 
  private:
   net::UdpSocket socket_;
@@ -52,7 +60,15 @@ class Z1Sim {
   const z1::RecvState& state() const noexcept { return state_; }
   const SimCounters& counters() const noexcept { return counters_; }
   const net::UdpSocket& socket() const noexcept { return socket_; }
+  const z1::SendCmd& last_command() const noexcept { return cmd_; }
+  // Places the joints (at rest) where a test wants the arm to start.
+  void place(const std::array<float, z1::kJoints>& positions) noexcept;
+  void fall_passive() noexcept { state_.state = z1::FsmState::Passive; }
   bool silent = false;
+  bool truncate = false;
+  bool refuse_joint_ctrl = false;
+  std::uint8_t motor_error = 0;
+  std::size_t motor_error_joint = 0;
 
  private:
   net::UdpSocket socket_;

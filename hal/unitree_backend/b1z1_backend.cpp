@@ -51,8 +51,8 @@ Status B1Z1Backend::on_configure() {
   if (Status s = b1_.open(config_.b1); !s) return std::move(s).context("b1z1: B1 link");
   if (Status s = z1_.open(config_.z1); !s) return std::move(s).context("b1z1: Z1 link");
   set_passive();
-  const bool both = exchange_until(
-      [&] { return b1_.counters().received > 0 && z1_.counters().received > 0; });
+  const bool both =
+      exchange_until([&] { return b1_.counters().received > 0 && z1_.counters().received > 0; });
   if (!both) {
     const bool b1_quiet = b1_.counters().received == 0;
     fault_ = b1_quiet ? B1Z1Fault::B1Silent : B1Z1Fault::Z1Silent;
@@ -72,8 +72,7 @@ Status B1Z1Backend::on_activate() {
   for (std::size_t j = 0; j < z1::kJoints; ++j) {
     z1_cmd_.joints[j].position = z1_.state().joints[j].position;
   }
-  const bool entered =
-      exchange_until([&] { return z1_.state().state == z1::FsmState::JointCtrl; });
+  const bool entered = exchange_until([&] { return z1_.state().state == z1::FsmState::JointCtrl; });
   if (!entered) {
     fault_ = B1Z1Fault::Z1Refused;
     note_error(RobotError::NotReady);
@@ -112,8 +111,7 @@ RobotError B1Z1Backend::set_base_velocity(const BaseCommand& command) noexcept {
 
 void B1Z1Backend::set_base_from(Nanos now) noexcept {
   const bool fresh = have_base_ && now - base_.stamp <= config_.base_timeout;
-  const bool moving =
-      fresh && (base_.forward != 0.0 || base_.side != 0.0 || base_.yaw_rate != 0.0);
+  const bool moving = fresh && (base_.forward != 0.0 || base_.side != 0.0 || base_.yaw_rate != 0.0);
   b1_cmd_ = {};
   if (!moving) {
     b1_cmd_.mode = b1::Mode::Idle;
@@ -123,12 +121,12 @@ void B1Z1Backend::set_base_from(Nanos now) noexcept {
   b1_cmd_.gait = config_.gait;
   // encode_high_cmd clamps into the documented ranges too; clamping here keeps
   // last_base_command() equal to what goes on the wire.
-  b1_cmd_.velocity = {std::clamp(static_cast<float>(base_.forward), b1::Limits::kForwardMin,
-                                 b1::Limits::kForwardMax),
-                      std::clamp(static_cast<float>(base_.side), -b1::Limits::kSide,
-                                 b1::Limits::kSide)};
-  b1_cmd_.yaw_speed = std::clamp(static_cast<float>(base_.yaw_rate), -b1::Limits::kYawSpeed,
-                                 b1::Limits::kYawSpeed);
+  b1_cmd_.velocity = {
+      std::clamp(static_cast<float>(base_.forward), b1::Limits::kForwardMin,
+                 b1::Limits::kForwardMax),
+      std::clamp(static_cast<float>(base_.side), -b1::Limits::kSide, b1::Limits::kSide)};
+  b1_cmd_.yaw_speed =
+      std::clamp(static_cast<float>(base_.yaw_rate), -b1::Limits::kYawSpeed, b1::Limits::kYawSpeed);
 }
 
 RobotError B1Z1Backend::send_both() noexcept {
@@ -185,7 +183,10 @@ RobotError B1Z1Backend::on_poll(robot::RobotState& out) noexcept {
   for (std::size_t j = 0; j < kArmJoints; ++j) {
     out.arm[j] = s.joints[j].position;
     for (const z1::MotorState& m : s.joints[j].motors) {
-      if (motor_error == 0 && m.error != 0) motor_error = m.error;
+      // The error byte, else the link bits (6-7: 1 disconnected, 2 CRC error) shifted past it.
+      const std::int32_t link = (m.connected >> 6) & 0x3;
+      const std::int32_t code = m.error != 0 ? m.error : link << 8;
+      if (motor_error == 0 && code != 0) motor_error = code;
     }
   }
   out.robot_error = motor_error;
@@ -193,6 +194,7 @@ RobotError B1Z1Backend::on_poll(robot::RobotState& out) noexcept {
   out.robot_state = static_cast<std::int32_t>(s.state);
   out.robot_mode = static_cast<std::int32_t>(b1_.state().mode);
   out.sequence = ++sequence_;
+  if (motor_error != 0) return raise(B1Z1Fault::Z1MotorError, RobotError::ControllerError);
   return RobotError::None;
 }
 

@@ -15,7 +15,9 @@
 // poll: collects both states. Inactive, it keeps sending PASSIVE and mode 0, which also makes
 //   both far ends keep answering.
 // deactivate / safe_stop: Z1 PASSIVE, B1 mode 0 with zero velocity.
-// Faults (fault() names them): a stale link, a failed send, the Z1 refusing or leaving JOINTCTRL.
+// Faults (fault() names them): a stale link, a failed send, the Z1 refusing or leaving JOINTCTRL,
+// a Z1 motor reporting an error (RobotState::robot_error: its error byte, or its link bits << 8;
+// the state is still written). Recovery: reset() -> configure() -> an explicit activate().
 // On a fault the backend at once sends B1 mode 7 (damping) and Z1 PASSIVE, and safe_stop() in
 // Error repeats that.
 
@@ -56,7 +58,7 @@ class B1Z1Backend final : public robot::RobotBackend {
 
  private:
   Clock& clock() noexcept { return config_.clock != nullptr ? *config_.clock : monotonic_; }
-  void set_passive() noexcept;          // Z1 PASSIVE, B1 mode 0 and zero velocity
+  void set_passive() noexcept;  // Z1 PASSIVE, B1 mode 0 and zero velocity
   void set_base_from(Nanos now) noexcept;
   robot::RobotError send_both() noexcept;
   robot::RobotError check_links(Nanos now) noexcept;

@@ -12,15 +12,15 @@ namespace ace::unitree {
 
 // A body velocity for the B1's walking mode, in the body frame.
 struct BaseCommand {
-  Nanos stamp = 0;        // CLOCK_MONOTONIC time it was computed
-  double forward = 0;     // m/s
-  double side = 0;        // m/s, left positive
-  double yaw_rate = 0;    // rad/s, counter-clockwise positive
+  Nanos stamp = 0;      // CLOCK_MONOTONIC time it was computed
+  double forward = 0;   // m/s
+  double side = 0;      // m/s, left positive
+  double yaw_rate = 0;  // rad/s, counter-clockwise positive
 };
 
 struct B1Z1Config {
-  LinkConfig b1;  // robot: the sport service (192.168.123.220:8082 on the real B1)
-  LinkConfig z1;  // robot: z1_ctrl's port (127.0.0.1:8071 beside the controller process)
+  LinkConfig b1;          // robot: the sport service (192.168.123.220:8082 on the real B1)
+  LinkConfig z1;          // robot: z1_ctrl's port (127.0.0.1:8071 beside the controller process)
   std::uint8_t gait = 1;  // trot, while walking
   // A base command older than this walks no more: the base stands (mode 0, zero velocity).
   Nanos base_timeout = 100 * kNanosPerMilli;
