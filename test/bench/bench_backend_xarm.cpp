@@ -1,6 +1,6 @@
 // Bench `backend_xarm`: the per-cycle cost of the xArm backend (servo_j encode + send + collect
 // answers and reports), and a 100 Hz command loop against the mock controller over loopback:
-// achieved rate and p99 period jitter.
+// achieved rate and p99 period jitter (ACE_BENCH_QUICK=1: 0.5 s instead of 3 s).
 
 #include <time.h>
 
@@ -14,13 +14,13 @@
 #include "hal/xarm/control_frame.hpp"
 #include "hal/xarm/mock_server.hpp"
 #include "hal/xarm/xarm_backend.hpp"
+#include "test/bench/bench_backend_loop.hpp"
 #include "test/bench/bench_json.hpp"
 
 namespace {
 
 constexpr const char* kBench = "backend_xarm";
 constexpr double kRateHz = 100.0;  // the typical servo_j rate (the controller takes <= 250 Hz)
-constexpr double kSeconds = 3.0;
 
 ace::Nanos thread_cpu_now() {
   timespec ts{};
@@ -52,7 +52,7 @@ int main() {
   {
     std::array<std::uint8_t, kMaxRequestFrame> buf{};
     std::array<double, kJoints> q{0.1, -0.2, 0.3, 0.4, -0.5, 0.6, 0.7};
-    constexpr int kN = 1'000'000;
+    const int kN = ace::bench::quick() ? 100'000 : 1'000'000;
     std::uint16_t tid = 1;
     volatile std::size_t sink = 0;
     const ace::Nanos t0 = ace::monotonic_now();
@@ -84,7 +84,7 @@ int main() {
   }
 
   const ace::Nanos period = static_cast<ace::Nanos>(1e9 / kRateHz);
-  const int cycles = static_cast<int>(kSeconds * kRateHz);
+  const int cycles = static_cast<int>((ace::bench::quick() ? 0.5 : 3.0) * kRateHz);
   std::vector<double> jitter_us;
   std::vector<double> cpu_us;
   jitter_us.reserve(cycles);
