@@ -11,6 +11,17 @@ namespace {
 
 constexpr double kLinkRadius = 0.03;
 
+// Model names come from files: only letters, digits and "_-." reach the XML.
+std::string xml_name(const std::string& name) {
+  std::string out;
+  for (char c : name) {
+    const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                       c == '_' || c == '-' || c == '.';
+    out += plain ? c : '_';
+  }
+  return out.empty() ? "arm" : out;
+}
+
 std::string vec3(const Eigen::Vector3d& v) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "%.9g %.9g %.9g", v.x(), v.y(), v.z());
@@ -111,16 +122,15 @@ Status build_mjcf(const kinematics::Chain& chain, const MjcfOptions& options, st
   char head[1024];
   std::snprintf(
       head, sizeof head,
-      "<mujoco model=\"%s\"><compiler angle=\"radian\"/>"
+      "<compiler angle=\"radian\"/>"
       "<option timestep=\"%.6g\" gravity=\"0 0 0\"/>"
       "<default><geom contype=\"0\" conaffinity=\"0\" density=\"500\"/></default>"
       "<visual><global offwidth=\"%d\" offheight=\"%d\"/><quality shadowsize=\"2048\"/></visual>"
       "<asset><texture name=\"grid\" type=\"2d\" builtin=\"checker\" width=\"512\" height=\"512\" "
       "rgb1=\".2 .3 .4\" rgb2=\".1 .15 .2\"/><material name=\"grid\" texture=\"grid\" "
       "texrepeat=\"8 8\" reflectance=\".1\"/>",
-      chain.model_name.empty() ? "arm" : chain.model_name.c_str(), options.timestep,
-      options.offscreen_width, options.offscreen_height);
-  xml = head;
+      options.timestep, options.offscreen_width, options.offscreen_height);
+  xml = "<mujoco model=\"" + xml_name(chain.model_name) + "\">" + head;
   xml +=
       "<material name=\"base\" rgba=\".25 .25 .28 1\"/><material name=\"link\" rgba=\".85 .85 "
       ".88 1\"/><material name=\"joint\" rgba=\".3 .45 .8 1\"/><material name=\"hand\" rgba=\".2 "

@@ -1,5 +1,7 @@
 #include "hal/unitree_backend/b1z1_backend.hpp"
 
+#include "hal/unitree_backend/b1z1_state.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -67,6 +69,12 @@ Status B1Z1Backend::on_configure() {
 Status B1Z1Backend::on_activate() {
   // Safe enable: the first target is the measured position of every joint.
   set_passive();
+  robot::RobotState measured;
+  if (z1_to_robot_state(z1_.state(), measured) == Z1StateCheck::NonFinite) {
+    fault_ = B1Z1Fault::Z1BadState;
+    note_error(RobotError::MalformedReport);
+    return Status::error("b1z1: the Z1 reports a non-finite joint position; not enabling");
+  }
   z1_cmd_.state = z1::FsmState::JointCtrl;
   z1_cmd_.track = true;
   for (std::size_t j = 0; j < z1::kJoints; ++j) {
@@ -175,26 +183,16 @@ RobotError B1Z1Backend::on_poll(robot::RobotState& out) noexcept {
   }
   seen_b1_ = b1_.counters().received;
   seen_z1_ = z1_.counters().received;
-  const z1::RecvState& s = z1_.state();
-  out.stamp = now;
-  out.arm_count = kArmJoints;
-  out.hand_count = 0;
-  std::int32_t motor_error = 0;
-  for (std::size_t j = 0; j < kArmJoints; ++j) {
-    out.arm[j] = s.joints[j].position;
-    for (const z1::MotorState& m : s.joints[j].motors) {
-      // The error byte, else the link bits (6-7: 1 disconnected, 2 CRC error) shifted past it.
-      const std::int32_t link = (m.connected >> 6) & 0x3;
-      const std::int32_t code = m.error != 0 ? m.error : link << 8;
-      if (motor_error == 0 && code != 0) motor_error = code;
-    }
+  const Z1StateCheck check = z1_to_robot_state(z1_.state(), out);
+  if (check == Z1StateCheck::NonFinite) {
+    return raise(B1Z1Fault::Z1BadState, RobotError::MalformedReport);
   }
-  out.robot_error = motor_error;
-  out.robot_warning = 0;
-  out.robot_state = static_cast<std::int32_t>(s.state);
+  out.stamp = now;
   out.robot_mode = static_cast<std::int32_t>(b1_.state().mode);
   out.sequence = ++sequence_;
-  if (motor_error != 0) return raise(B1Z1Fault::Z1MotorError, RobotError::ControllerError);
+  if (check == Z1StateCheck::MotorError) {
+    return raise(B1Z1Fault::Z1MotorError, RobotError::ControllerError);
+  }
   return RobotError::None;
 }
 

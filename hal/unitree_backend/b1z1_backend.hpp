@@ -17,7 +17,8 @@
 // deactivate / safe_stop: Z1 PASSIVE, B1 mode 0 with zero velocity.
 // Faults (fault() names them): a stale link, a failed send, the Z1 refusing or leaving JOINTCTRL,
 // a Z1 motor reporting an error (RobotState::robot_error: its error byte, or its link bits << 8;
-// the state is still written). Recovery: reset() -> configure() -> an explicit activate().
+// the state is still written), a Z1 state with a non-finite position (never passed on; activate
+// refuses it too). Recovery: reset() -> configure() -> an explicit activate().
 // On a fault the backend at once sends B1 mode 7 (damping) and Z1 PASSIVE, and safe_stop() in
 // Error repeats that.
 

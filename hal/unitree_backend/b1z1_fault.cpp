@@ -20,6 +20,8 @@ const char* b1z1_fault_name(B1Z1Fault f) noexcept {
       return "z1_left_jointctrl";
     case B1Z1Fault::Z1MotorError:
       return "z1_motor_error";
+    case B1Z1Fault::Z1BadState:
+      return "z1_bad_state";
   }
   return "unknown";
 }

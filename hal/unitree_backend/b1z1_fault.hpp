@@ -13,7 +13,8 @@ enum class B1Z1Fault : std::uint8_t {
   Z1SendFailed,     // the Z1 command datagram could not be sent    (socket_error)
   Z1Refused,        // the Z1 controller did not enter JOINTCTRL     (not_ready)
   Z1LeftJointCtrl,  // the Z1 controller left JOINTCTRL while Active (controller_error)
-  Z1MotorError      // a Z1 motor reports an error or a lost link   (controller_error)
+  Z1MotorError,     // a Z1 motor reports an error or a lost link   (controller_error)
+  Z1BadState        // the Z1 state holds a non-finite position      (malformed_report)
 };
 
 const char* b1z1_fault_name(B1Z1Fault f) noexcept;

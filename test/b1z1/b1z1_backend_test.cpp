@@ -296,6 +296,31 @@ TEST(B1Z1Backend, AZ1MotorErrorIsNamedAndReported) {
   CHECK_TRUE(world->z1.state().state == z1::FsmState::Passive);
 }
 
+TEST(B1Z1Backend, ANonFiniteZ1PositionIsAMalformedStateAndNeverPassedOn) {
+  bring_up();
+  const double before = state.arm[3];
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  world->z1.place({0.0f, 0.0f, 0.0f, nan, 0.0f, 0.0f, 0.0f});
+  RobotError e = RobotError::None;
+  for (int k = 0; k < 5 && e == RobotError::None; ++k) e = cycle(hold_command());
+  CHECK_EQUAL(as_int(RobotError::MalformedReport), as_int(e));
+  CHECK_EQUAL(as_int(B1Z1Fault::Z1BadState), as_int(backend->fault()));
+  DOUBLES_EQUAL(before, state.arm[3], 0.0);
+  world->advance(kCycle);
+  CHECK_TRUE(world->z1.state().state == z1::FsmState::Passive);
+}
+
+TEST(B1Z1Backend, ActivateRefusesANonFiniteMeasuredPose) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  world->z1.place({0.0f, nan, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f});
+  CHECK_TRUE(backend->configure().is_ok());
+  const Status s = backend->activate();
+  CHECK_FALSE(s.is_ok());
+  STRCMP_CONTAINS("non-finite", s.message().c_str());
+  CHECK_EQUAL(as_int(RobotError::MalformedReport), as_int(backend->last_error()));
+  CHECK_TRUE(world->z1.state().state == z1::FsmState::Passive);
+}
+
 TEST(B1Z1Backend, SendAndPollDoNotAllocate) {
   bring_up();
   RobotCommand c = hold_command();
