@@ -89,6 +89,11 @@ void MockServer::malformed_replies(int count) {
   malformed_ = count;
 }
 
+void MockServer::malformed_reports(int count) {
+  std::lock_guard lock(mutex_);
+  malformed_reports_ = count;
+}
+
 void MockServer::truncate_next_reply() {
   std::lock_guard lock(mutex_);
   truncate_ = true;
@@ -194,6 +199,10 @@ void MockServer::serve_control(Client& c) {
 void MockServer::send_reports() {
   std::array<std::uint8_t, kRealReportSize> bytes{};
   encode_real_report(controller_.report(), bytes);
+  if (malformed_reports_ > 0) {
+    --malformed_reports_;
+    bytes[0] = 0xFF;  // the u32 total length: far beyond any report
+  }
   ++report_sequence_;
   for (auto& c : report_clients_) {
     if (c->fd < 0) continue;

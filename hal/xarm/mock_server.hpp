@@ -66,6 +66,8 @@ class MockServer {
   void truncate_next_reply();
   // Neither reads requests nor sends reports for `duration`, then answers what queued up.
   void stall(Nanos duration);
+  // The next `count` reports carry an impossible length prefix.
+  void malformed_reports(int count);
   // Stops (or resumes) sending reports while still answering requests.
   void pause_reports(bool paused);
 
@@ -92,6 +94,7 @@ class MockServer {
   std::uint64_t requests_ = 0;
   std::uint64_t reports_sent_ = 0;
   int malformed_ = 0;
+  int malformed_reports_ = 0;
   bool truncate_ = false;
   Nanos stall_until_ = 0;
   bool reports_paused_ = false;

@@ -12,7 +12,9 @@
 
 // Lets CHECK_EQUAL print a robot error by name.
 namespace ace::robot {
-inline SimpleString StringFrom(RobotError e) { return SimpleString(robot_error_name(e)); }
+inline SimpleString StringFrom(RobotError e) {
+  return SimpleString(robot_error_name(e));
+}
 }  // namespace ace::robot
 
 using namespace ace;
@@ -222,6 +224,33 @@ TEST(H1Backend, SilentMotorIsANamedErrorAndTheOthersAreDamped) {
   world->tick();
   DOUBLES_EQUAL(0.0, world->motors->motor(0).last_command.kp, 1e-9);
   STRCMP_EQUAL("motor_silent", h1_fault_name(arm->fault()));
+}
+
+TEST(H1Backend, TruncatedOrForeignRepliesDoNotKeepASilentMotorAlive) {
+  make(false);
+  configure_and_activate();
+  const robot::RobotCommand c = hold_command();
+  for (int k = 0; k < 10; ++k) CHECK_EQUAL(RobotError::None, cycle(c));
+  const double before = state.arm[1];
+  world->motors->motor(1).silent = true;
+  RobotError e = RobotError::None;
+  for (int k = 0; k < 100 && e == RobotError::None; ++k) {
+    // What a failing motor 2 might still put on the bus: a reply cut to 3 bytes, and one with
+    // its data under another identifier.
+    can::Frame cut;
+    cut.id = mit::MitMotorBusSim::kReplyId;
+    cut.len = 3;
+    cut.data[0] = 2;
+    can::Frame foreign = cut;
+    foreign.id = 0x7FF;
+    foreign.len = 6;
+    (void)world->bus->b().send(cut);
+    (void)world->bus->b().send(foreign);
+    e = cycle(c);
+  }
+  CHECK_EQUAL(RobotError::ReportTimeout, e);
+  CHECK(arm->fault() == H1Fault::MotorSilent);
+  DOUBLES_EQUAL(before, state.arm[1], 0.0);  // nothing decoded from the broken frames
 }
 
 TEST(H1Backend, SilentMotorFailsConfigureWithItsId) {

@@ -258,6 +258,21 @@ TEST(XarmOverTcp, SilentReportStreamGivesReportTimeout) {
   CHECK(seen == RobotError::ReportTimeout);
 }
 
+TEST(XarmOverTcp, MalformedReportIsNamedAndReconnectWorks) {
+  bring_up();
+  mock.malformed_reports(1);
+  RobotError seen = RobotError::None;
+  eventually([&] {
+    seen = arm->poll(state);
+    return seen != RobotError::None;
+  });
+  CHECK(seen == RobotError::MalformedReport);
+  CHECK_EQUAL(static_cast<int>(Lifecycle::Error), static_cast<int>(arm->lifecycle()));
+  CHECK(arm->reset().is_ok());
+  const ace::Status s = arm->configure();
+  CHECK_TEXT(s.is_ok(), s.message().c_str());
+}
+
 TEST(XarmOverTcp, MalformedReplyIsNamed) {
   bring_up();
   mock.malformed_replies(1);
