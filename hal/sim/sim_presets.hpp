@@ -21,12 +21,16 @@ struct SimPreset {
   const char* model_path;  // relative to the robots folder's parent
   std::uint8_t hand_count;
   double floor_z;  // [m] the floor in the model's base frame (humanoids: below the torso)
+  // [rad/s^2] per arm joint: the vendor's number where one is public (Franka: libfranka's
+  // 10 rad/s^2), else SimConfig's default.
+  double max_acceleration;
   const char* summary;
 };
 
 std::span<const SimPreset> sim_presets() noexcept;
 
-// Fills `out` (model path, hand count) for a preset; an unknown name lists the known ones.
+// Fills `out` (model path, hand count, acceleration limit) for a preset; an unknown name lists the
+// known ones.
 Status sim_preset_config(std::string_view name, SimConfig& out,
                          std::string_view project_root = ".");
 

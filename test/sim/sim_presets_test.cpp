@@ -43,6 +43,7 @@ TEST(SimPresets, FrankaAndGr1HaveGrippers) {
   CHECK_TRUE(sim_preset_config("franka", c).is_ok());
   STRCMP_CONTAINS("robots/franka_panda/panda.yaml", c.model_path.c_str());
   CHECK_EQUAL(1, c.hand_count);
+  DOUBLES_EQUAL(10.0, c.max_acceleration, 0.0);  // libfranka's joint acceleration limit
   CHECK_TRUE(sim_preset_config("gr1_right", c).is_ok());
   CHECK_EQUAL(1, c.hand_count);
   CHECK_TRUE(sim_preset_config("h1_left", c).is_ok());
