@@ -114,8 +114,7 @@ Status H1ArmBackend::on_configure() {
     serial::SerialOptions opt;
     opt.baud = config_.hand_baud;
     if (Status s = port_.open(config_.hand_device, opt); !s) {
-      return fail_setup(H1Fault::HandPortLost, RobotError::ConnectFailed,
-                        "hand: " + s.message());
+      return fail_setup(H1Fault::HandPortLost, RobotError::ConnectFailed, "hand: " + s.message());
     }
     const ProbeResult r = probe_hand_angles(port_, config_.hand, clock(),
                                             clock().now() + config_.setup_timeout, hand_targets_);
@@ -240,10 +239,24 @@ RobotError H1ArmBackend::check_hand(Nanos now) noexcept {
     return raise(H1Fault::HandCorrupt, RobotError::MalformedReply);
   }
   // Before the client's first read, the probe at configure stands in for it.
-  const bool silent = m.updates == 0 ? now - hand_started_at_ > config_.hand.stale_after
-                                     : hand_.stale(now);
+  const bool silent =
+      m.updates == 0 ? now - hand_started_at_ > config_.hand.stale_after : hand_.stale(now);
   if (silent) return raise(H1Fault::HandSilent, RobotError::ReportTimeout);
+  hand_error_code_ = 0;
+  for (std::size_t i = 0; i < m.error.size() && hand_error_code_ == 0; ++i) {
+    if (m.error[i] != 0) hand_error_code_ = static_cast<std::int32_t>(i << 8 | m.error[i]);
+  }
+  if (hand_error_code_ != 0) return raise(H1Fault::HandError, RobotError::ControllerError);
   return RobotError::None;
+}
+
+Status H1ArmBackend::clear_hand_errors() {
+  if (lifecycle() != robot::Lifecycle::Inactive) {
+    return Status::error("h1: clear_hand_errors: the backend must be inactive");
+  }
+  if (!config_.has_hand()) return Status::error("h1: clear_hand_errors: no hand configured");
+  hand_.request_clear_errors();
+  return Status::ok();
 }
 
 RobotError H1ArmBackend::on_poll(robot::RobotState& out) noexcept {
@@ -265,7 +278,10 @@ RobotError H1ArmBackend::on_poll(robot::RobotState& out) noexcept {
   std::uint64_t hand_updates = seen_hand_updates_;
   if (config_.has_hand()) {
     hand_.step(now);
-    if (RobotError e = check_hand(now); e != RobotError::None) return e;
+    if (RobotError e = check_hand(now); e != RobotError::None) {
+      out.robot_error = hand_error_code_;
+      return e;
+    }
     hand_updates = hand_.measurement().updates;
   }
   if (replies == seen_replies_ && hand_updates == seen_hand_updates_) return RobotError::None;

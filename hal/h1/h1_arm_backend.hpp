@@ -13,9 +13,10 @@
 //   sends the damping frame: harmless out of motor mode, the safe stop inside it, and it makes
 //   the motors answer so that their state stays readable.
 // deactivate / safe_stop: the damping frame (kp = 0, damping kd); the hand holds its angles.
-// Faults (fault() names them): a stale joint, a silent or corrupt hand, a lost hand port, a
-// bus-off or refusing CAN controller. Recovery: reset() -> configure() (refused while the bus is
-// still off) -> an explicit activate().
+// Faults (fault() names them): a stale joint, a silent or corrupt hand, a lost hand port, the
+// hand's ERROR register reporting a fault (RobotState::robot_error = actuator index << 8 | its
+// error bits, for the first actuator with any), a bus-off or refusing CAN controller. Recovery:
+// reset() -> configure() (refused while the bus is still off) -> an explicit activate().
 
 #include <array>
 #include <cstdint>
@@ -37,6 +38,9 @@ class H1ArmBackend final : public robot::RobotBackend {
   ~H1ArmBackend() override { finalize(); }
 
   H1Fault fault() const noexcept { return fault_; }
+  // Inactive only: asks the hand to clear its ERROR register (CLEAR_ERROR), an operator's
+  // decision once the cause is gone; the next ERROR read shows whether it took.
+  Status clear_hand_errors();
   std::size_t arm_joints() const noexcept { return config_.joints.size(); }
   std::size_t hand_joints() const noexcept { return config_.has_hand() ? inspire::kActuators : 0; }
   const mit::MitJointBus& joints() const noexcept { return joints_; }
@@ -61,6 +65,7 @@ class H1ArmBackend final : public robot::RobotBackend {
   robot::RobotError check_refused(int refused, std::uint64_t tx_full_before) noexcept;
   robot::RobotError bus_off_check() noexcept;
   robot::RobotError check_hand(Nanos now) noexcept;
+  std::int32_t hand_error_code_ = 0;
   robot::RobotError raise(H1Fault f, robot::RobotError e) noexcept;
   // Staleness counts from the first request a joint has not answered yet, so that a slow poll
   // cadence (Inactive) is not taken for a silent motor.

@@ -8,8 +8,8 @@ namespace ace::h1 {
 
 Status H1Config::validate() const {
   if (joints.empty() || joints.size() > robot::kMaxArmJoints) {
-    return Status::error("h1: 1 to " + std::to_string(robot::kMaxArmJoints) +
-                         " arm joints (got " + std::to_string(joints.size()) + ")");
+    return Status::error("h1: 1 to " + std::to_string(robot::kMaxArmJoints) + " arm joints (got " +
+                         std::to_string(joints.size()) + ")");
   }
   if (joint_stale_after <= 0) return Status::error("h1: joint_stale_after must be positive");
   if (setup_timeout <= 0) return Status::error("h1: setup_timeout must be positive");

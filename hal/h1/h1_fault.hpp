@@ -15,6 +15,7 @@ enum class H1Fault : std::uint8_t {
   HandSilent,    // no completed hand read within the hand's stale_after (report_timeout)
   HandCorrupt,   // hand replies failed their checksum/CRC repeatedly   (malformed_reply)
   HandPortLost,  // the hand's serial adapter went away                 (socket_error)
+  HandError,     // the hand's ERROR register reports a fault           (controller_error)
 };
 
 const char* h1_fault_name(H1Fault f) noexcept;

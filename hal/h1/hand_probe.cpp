@@ -24,14 +24,14 @@ ProbeResult probe_hand_angles(serial::SerialPort& port, const inspire::ClientCon
                               Clock& clock, Nanos deadline,
                               std::array<std::uint16_t, inspire::kActuators>& angles) noexcept {
   using namespace inspire;
-  std::uint8_t frame[modbus::kMaxFrame > proto_a::kMaxFrame ? modbus::kMaxFrame
-                                                            : proto_a::kMaxFrame];
+  std::uint8_t
+      frame[modbus::kMaxFrame > proto_a::kMaxFrame ? modbus::kMaxFrame : proto_a::kMaxFrame];
   const bool a = config.framing == Framing::ProtocolA;
   const std::size_t n = a ? proto_a::encode_read(config.id, reg::kAngleAct, kAngleBytes, frame)
                           : modbus::encode_read(config.id, reg::kAngleAct, kAngleBytes / 2, frame);
   port.discard_input();
-  if (!port.write_all(std::span<const std::uint8_t>(frame, n), monotonic_now() + deadline -
-                                                                    clock.now())
+  if (!port.write_all(std::span<const std::uint8_t>(frame, n),
+                      monotonic_now() + deadline - clock.now())
            .ok()) {
     return ProbeResult::PortError;
   }
@@ -51,8 +51,8 @@ ProbeResult probe_hand_angles(serial::SerialPort& port, const inspire::ClientCon
         const auto res = parser.feed(in, used, f);
         in = in.subspan(used);
         if (res == proto_a::Parser::Result::NeedMore) break;
-        if (res == proto_a::Parser::Result::Frame && f.id == config.id &&
-            f.cmd == proto_a::kRead && f.data_len == kAngleBytes) {
+        if (res == proto_a::Parser::Result::Frame && f.id == config.id && f.cmd == proto_a::kRead &&
+            f.data_len == kAngleBytes) {
           take_angles(f.data, angles);
           return ProbeResult::Ok;
         }
@@ -64,8 +64,8 @@ ProbeResult probe_hand_angles(serial::SerialPort& port, const inspire::ClientCon
       have += take;
       modbus::Pdu p;
       const auto res = modbus::decode_response(std::span<const std::uint8_t>(rx.data(), have), p);
-      if (res == modbus::Decode::Ok && p.slave == config.id &&
-          p.function == modbus::kReadHolding && p.count == kAngleBytes / 2) {
+      if (res == modbus::Decode::Ok && p.slave == config.id && p.function == modbus::kReadHolding &&
+          p.count == kAngleBytes / 2) {
         for (std::size_t i = 0; i < angles.size(); ++i) angles[i] = p.values[i];
         return ProbeResult::Ok;
       }

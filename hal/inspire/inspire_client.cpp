@@ -10,6 +10,8 @@ namespace {
 constexpr std::uint16_t kReadFrom = reg::kAngleAct;
 constexpr std::uint8_t kReadBytes = reg::kForceAct + 2 * kActuators - reg::kAngleAct;
 static_assert(kReadBytes == 48);
+// ERROR: six u8 (three Modbus registers).
+constexpr std::uint8_t kErrorBytes = kActuators;
 }  // namespace
 
 Status InspireClient::configure(serial::SerialPort& port, const ClientConfig& config) {
@@ -26,6 +28,9 @@ Status InspireClient::configure(serial::SerialPort& port, const ClientConfig& co
   meas_ = {};
   counters_ = {};
   pending_ = Pending::None;
+  last_ = Pending::Read;
+  reads_since_errors_ = 0;
+  clear_requested_ = false;
   parser_.reset();
   rx_have_ = 0;
   port.discard_input();
@@ -41,18 +46,31 @@ bool InspireClient::stale(Nanos now) const noexcept {
 }
 
 void InspireClient::start(Nanos now) noexcept {
-  const Pending next = last_ == Pending::Write ? Pending::Read : Pending::Write;
+  Pending next = Pending::Write;
+  if (last_ == Pending::Write) {
+    next = Pending::Read;
+  } else if (last_ == Pending::Read && reads_since_errors_ >= kErrorReadEvery) {
+    next = Pending::ReadErrors;
+  }
+  if (clear_requested_) next = Pending::ClearErrors;
+  const std::uint16_t from = next == Pending::ReadErrors ? reg::kError : kReadFrom;
+  const std::uint8_t bytes = next == Pending::ReadErrors ? kErrorBytes : kReadBytes;
   std::uint8_t
       frame[modbus::kMaxFrame > proto_a::kMaxFrame ? modbus::kMaxFrame : proto_a::kMaxFrame];
   std::size_t n = 0;
-  if (config_.framing == Framing::ProtocolA) {
+  if (next == Pending::ClearErrors) {
+    const std::uint8_t one[1] = {1};
+    n = config_.framing == Framing::ProtocolA
+            ? proto_a::encode_write(config_.id, reg::kClearError, one, frame)
+            : modbus::encode_write_single(config_.id, reg::kClearError, 1, frame);
+  } else if (config_.framing == Framing::ProtocolA) {
     n = next == Pending::Write
             ? proto_a::encode_write_u16(config_.id, reg::kAngleSet, targets_, frame)
-            : proto_a::encode_read(config_.id, kReadFrom, kReadBytes, frame);
+            : proto_a::encode_read(config_.id, from, bytes, frame);
   } else {
     n = next == Pending::Write
             ? modbus::encode_write_multiple(config_.id, reg::kAngleSet, targets_, frame)
-            : modbus::encode_read(config_.id, kReadFrom, kReadBytes / 2, frame);
+            : modbus::encode_read(config_.id, from, bytes / 2, frame);
   }
   const serial::IoResult w =
       port_->write_all(std::span<const std::uint8_t>(frame, n), now + config_.reply_timeout);
@@ -60,15 +78,33 @@ void InspireClient::start(Nanos now) noexcept {
     if (w.error == serial::IoError::kPortLost) ++counters_.port_lost;
     return;
   }
+  if (next == Pending::ClearErrors) {
+    clear_requested_ = false;
+    reads_since_errors_ = kErrorReadEvery;  // read ERROR again soon
+    next = Pending::Write;                  // a write's reply is what comes back
+    last_ = Pending::Write;
+  } else {
+    last_ = next;
+  }
   pending_ = next;
-  last_ = next;
   sent_at_ = now;
   parser_.reset();
   rx_have_ = 0;
   ++counters_.transactions;
 }
 
-void InspireClient::finish_read(const std::uint8_t* data, std::size_t len, Nanos now) noexcept {
+void InspireClient::finish_read(Pending which, const std::uint8_t* data, std::size_t len,
+                                Nanos now) noexcept {
+  if (which == Pending::ReadErrors) {
+    if (len != kErrorBytes) {
+      ++counters_.bad_replies;
+      return;
+    }
+    std::memcpy(meas_.error.data(), data, kErrorBytes);
+    ++meas_.error_reads;
+    reads_since_errors_ = 0;
+    return;
+  }
   if (len != kReadBytes) {
     ++counters_.bad_replies;
     return;
@@ -81,6 +117,7 @@ void InspireClient::finish_read(const std::uint8_t* data, std::size_t len, Nanos
   }
   meas_.stamp = now;
   ++meas_.updates;
+  ++reads_since_errors_;
 }
 
 bool InspireClient::poll_reply(Nanos now) noexcept {
@@ -103,12 +140,12 @@ bool InspireClient::poll_reply(Nanos now) noexcept {
         ++counters_.bad_replies;
         continue;
       }
-      const bool want_read = pending_ == Pending::Read;
+      const bool want_read = pending_ == Pending::Read || pending_ == Pending::ReadErrors;
       if (f.cmd != (want_read ? proto_a::kRead : proto_a::kWrite)) {
         ++counters_.bad_replies;
         continue;
       }
-      if (want_read) finish_read(f.data, f.data_len, now);
+      if (want_read) finish_read(pending_, f.data, f.data_len, now);
       pending_ = Pending::None;
       return true;
     }
@@ -120,6 +157,7 @@ bool InspireClient::poll_reply(Nanos now) noexcept {
   modbus::Pdu p;
   const auto res = modbus::decode_response(std::span<const std::uint8_t>(rx_.data(), rx_have_), p);
   if (res == modbus::Decode::NeedMore) return false;
+  const Pending which = pending_;
   pending_ = Pending::None;
   if (res != modbus::Decode::Ok || p.slave != config_.id || (p.function & 0x80) != 0) {
     ++counters_.bad_replies;
@@ -131,7 +169,7 @@ bool InspireClient::poll_reply(Nanos now) noexcept {
       bytes[2 * i] = static_cast<std::uint8_t>(p.values[i] & 0xFF);
       bytes[2 * i + 1] = static_cast<std::uint8_t>(p.values[i] >> 8);
     }
-    finish_read(bytes, 2u * p.count, now);
+    finish_read(which, bytes, 2u * p.count, now);
   }
   return true;
 }

@@ -327,6 +327,39 @@ TEST(H1Backend, CorruptHandRepliesAreANamedError) {
   CHECK(arm->fault() == H1Fault::HandCorrupt);
 }
 
+TEST(H1Backend, AHandErrorIsNamedAndClearedOnlyOnRequest) {
+  make();
+  configure_and_activate();
+  const robot::RobotCommand c = hold_command();
+  for (int k = 0; k < 30; ++k) CHECK_EQUAL(RobotError::None, cycle(c));
+  world->hand->set_u8(inspire::reg::kError + 3, 0x02);  // index finger
+  RobotError e = RobotError::None;
+  for (int k = 0; k < 400 && e == RobotError::None; ++k) e = cycle(c);
+  CHECK_EQUAL(RobotError::ControllerError, e);
+  CHECK(arm->fault() == H1Fault::HandError);
+  STRCMP_EQUAL("hand_error", h1_fault_name(arm->fault()));
+  CHECK_EQUAL(3 << 8 | 0x02, state.robot_error);
+  CHECK_EQUAL(RobotError::None, arm->safe_stop());
+  // Recovery: reconnect, clear (an explicit request), and the hand reads clean again.
+  CHECK(arm->reset().is_ok());
+  CHECK(arm->configure().is_ok());
+  CHECK(arm->clear_hand_errors().is_ok());
+  for (int k = 0; k < 200; ++k) {
+    world->tick();
+    CHECK_EQUAL(RobotError::None, arm->poll(state));
+  }
+  CHECK_EQUAL(0, world->hand->u8(inspire::reg::kError + 3));
+  CHECK(arm->hand().measurement().error_reads > 0);
+  CHECK(arm->activate().is_ok());
+}
+
+TEST(H1Backend, ClearingHandErrorsNeedsAnInactiveBackend) {
+  make();
+  CHECK_FALSE(arm->clear_hand_errors().is_ok());
+  configure_and_activate();
+  CHECK_FALSE(arm->clear_hand_errors().is_ok());
+}
+
 TEST(H1Backend, SilentHandFailsConfigure) {
   make();
   world->hand->silent = true;

@@ -90,6 +90,26 @@ TEST(InspireClient, ModbusRtuMovesTheFingersAndReadsThemBack) {
   CHECK_EQUAL(0u, client.counters().bad_replies);
 }
 
+TEST(InspireClient, ErrorBitsAreReadAndClearedOnRequestInBothFramings) {
+  for (Framing framing : {Framing::ProtocolA, Framing::ModbusRtu}) {
+    start(framing);
+    cycles(20);
+    CHECK(client.measurement().error_reads > 0);
+    CHECK_EQUAL(0, client.measurement().error[4]);
+    sim->set_u8(reg::kError + 4, 0x05);
+    cycles(2 * (kErrorReadEvery + 2));
+    CHECK_EQUAL(0x05, client.measurement().error[4]);
+    CHECK_EQUAL(0, client.measurement().error[0]);
+    client.request_clear_errors();
+    cycles(2 * (kErrorReadEvery + 2));
+    CHECK_EQUAL(0, sim->u8(reg::kError + 4));
+    CHECK_EQUAL(0, client.measurement().error[4]);
+    CHECK_EQUAL(0u, client.counters().bad_replies);
+    teardown();
+    sim = nullptr;
+  }
+}
+
 TEST(InspireClient, AFingerStallsOnAnObjectAtTheForceLimit) {
   HandSimConfig cfg;
   cfg.object_at[3] = 600;  // the index finger meets an object at 600
