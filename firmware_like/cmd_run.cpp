@@ -1,10 +1,15 @@
-// `ace run`: runs the executive with the demo rig (a 1 kHz control loop and a monitor loop
-// exchanging stamped messages), shows a live status line and ends with timing statistics.
+// `ace run`: the teleoperation pipeline end to end (pipeline/app/), from a platform config or
+// the built-in simulated rig, with a one-line live status, a summary and latency telemetry at
+// the end. `ace run --demo` runs the executive demo rig instead (firmware_like/demo_rig.hpp).
 
+#include <poll.h>
+#include <termios.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
+#include <cstring>
+#include <string>
 #include <thread>
 
 #include "firmware_like/alloc_guard.hpp"
@@ -14,18 +19,21 @@
 #include "firmware_like/executive.hpp"
 #include "firmware_like/report.hpp"
 #include "firmware_like/stop_signal.hpp"
+#include "pipeline/app/pipeline.hpp"
+#include "pipeline/app/run_config.hpp"
 
 namespace ace::cmd {
 
 namespace {
 
-constexpr cli::Option kOptions[] = {
+constexpr cli::Option kDemoOptions[] = {
     {"duration", "SECONDS", "stop after this long (0: until Ctrl-C)", "10"},
     {"rate", "HZ", "control loop rate", "1000"},
     {"monitor-rate", "HZ", "monitor loop rate", "50"},
     {"fifo", "PRIORITY", "run the control loop SCHED_FIFO at this priority (1..99)", nullptr},
     {"cpu", "N", "pin the control loop to CPU N", nullptr},
     {"lock-memory", nullptr, "mlockall before the loops start", nullptr},
+    {"demo", nullptr, "run the executive demo rig", nullptr},
 };
 
 Nanos period_from_hz(double hz) {
@@ -47,20 +55,18 @@ void print_status_line(Loop& control, Loop& monitor, const FaultWord& faults, do
   std::fflush(stdout);
 }
 
-}  // namespace
-
-int run(int argc, char** argv, int first) {
+int run_demo(int argc, char** argv, int first) {
   cli::Args args;
-  if (Status s = args.parse(argc, argv, first, kOptions); !s) {
+  if (Status s = args.parse(argc, argv, first, kDemoOptions); !s) {
     std::fprintf(stderr, "ace run: %s\n", s.message().c_str());
     return 2;
   }
   if (args.help_requested()) {
-    cli::print_help("ace run [options]",
+    cli::print_help("ace run --demo [options]",
                     "Runs the pipeline executive: a fixed-rate control loop and a monitor loop "
                     "exchanging\ntimestamped messages through lock-free rings, then prints timing "
                     "statistics.",
-                    kOptions);
+                    kDemoOptions);
     return 0;
   }
   double duration = 0, rate = 0, monitor_rate = 0;
@@ -156,6 +162,185 @@ int run(int argc, char** argv, int first) {
   format_fault_names(faults.latched_bits(), names, sizeof names);
   std::printf("  faults seen: %s\n", names);
   return allocations == 0 ? 0 : 1;
+}
+
+constexpr cli::Option kOptions[] = {
+    {"config", "FILE", "platform configuration (configs/*.yaml); default: the simulated rig",
+     nullptr},
+    {"duration", "SECONDS", "stop after this long (0: until Ctrl-C)", "10"},
+    {"rate", "HZ", "control loop rate (overrides loops.rate_hz)", nullptr},
+    {"video", "PATH", "feed the hand stage from this video through the hand tracker", nullptr},
+    {"record", "PATH", "record the episode (commands, states, hands) to PATH", nullptr},
+    {"render", "DIR", "write offscreen frames of the simulated robot to DIR", nullptr},
+    {"telemetry", "FILE", "latency telemetry file written at exit (overrides telemetry.file)",
+     nullptr},
+    {"no-gesture", nullptr, "start tracking at once instead of waiting for the flat-hand gesture",
+     nullptr},
+    {"fifo", "PRIORITY", "run the control loop SCHED_FIFO at this priority (1..99)", nullptr},
+    {"cpu", "N", "pin the control loop to CPU N", nullptr},
+    {"lock-memory", nullptr, "mlockall before the loops start", nullptr},
+    {"quiet", nullptr, "no live status line", nullptr},
+    {"demo", nullptr, "run the executive demo rig instead (ace run --demo --help)", nullptr},
+};
+
+// Keys while running on a terminal: 'e' or space = e-stop, 's' = start without the gesture.
+class KeyReader {
+ public:
+  KeyReader() {
+    active_ = isatty(STDIN_FILENO) != 0 && tcgetattr(STDIN_FILENO, &saved_) == 0;
+    if (!active_) return;
+    termios raw = saved_;
+    raw.c_lflag &= static_cast<tcflag_t>(~(ICANON | ECHO));
+    raw.c_cc[VMIN] = 0;
+    raw.c_cc[VTIME] = 0;
+    tcsetattr(STDIN_FILENO, TCSANOW, &raw);
+  }
+  ~KeyReader() {
+    if (active_) tcsetattr(STDIN_FILENO, TCSANOW, &saved_);
+  }
+  int key() {
+    if (!active_) return -1;
+    pollfd p{STDIN_FILENO, POLLIN, 0};
+    if (::poll(&p, 1, 0) <= 0) return -1;
+    char c = 0;
+    return ::read(STDIN_FILENO, &c, 1) == 1 ? c : -1;
+  }
+
+ private:
+  termios saved_{};
+  bool active_ = false;
+};
+
+int fail(const std::string& message, int code) {
+  std::fprintf(stderr, "ace run: %s\n", message.c_str());
+  return code;
+}
+
+}  // namespace
+
+int run(int argc, char** argv, int first) {
+  for (int i = first; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--demo") == 0) return run_demo(argc, argv, first);
+  }
+  cli::Args args;
+  if (Status s = args.parse(argc, argv, first, kOptions); !s) return fail(s.message(), 2);
+  if (args.help_requested()) {
+    cli::print_help(
+        "ace run [--config configs/<platform>.yaml] [options]",
+        "Runs the teleoperation pipeline: exoskeleton encoders -> FK -> mode mapping -> IK ->\n"
+        "safety chain -> robot, and camera hand keypoints -> retargeting or gripper -> robot "
+        "hand,\n"
+        "in a fixed-rate control loop and a camera-rate vision loop. Without --config it runs the\n"
+        "simulated rig: xArm7 + Ability hands in normal mode, the servo-bus emulator playing an\n"
+        "operator's motion, scripted hands (open, pinch, fist) and the xArm mock controllers.\n"
+        "Keys: e or space = emergency stop, s = start without the gesture. docs/run.md has more.",
+        kOptions);
+    return 0;
+  }
+  app::RunConfig config = app::default_run_config();
+  if (args.has("config")) {
+    if (Status s = app::load_run_config(args.get("config"), config); !s)
+      return fail(s.message(), 2);
+  }
+  double duration = 0;
+  if (Status s = args.get_double("duration", duration); !s || duration < 0) {
+    return fail("--duration needs a number of seconds >= 0", 2);
+  }
+  if (args.has("rate")) {
+    double rate = 0;
+    if (Status s = args.get_double("rate", rate); !s || rate <= 0 || rate > 20000) {
+      return fail("--rate must be in (0, 20000] Hz", 2);
+    }
+    config.rate_hz = rate;
+    if (config.command_rate_hz > rate) config.command_rate_hz = rate;
+  }
+  long fifo = 0, cpu = -1;
+  if (args.has("fifo") && (!args.get_int("fifo", fifo) || fifo < 1 || fifo > 99)) {
+    return fail("--fifo needs a priority 1..99", 2);
+  }
+  if (args.has("cpu") && !args.get_int("cpu", cpu)) return fail("--cpu needs a whole number", 2);
+  if (args.has("fifo")) config.control_fifo_priority = static_cast<int>(fifo);
+  if (args.has("cpu")) config.control_cpu = static_cast<int>(cpu);
+  if (args.has("telemetry")) config.telemetry_file = args.get("telemetry");
+  if (args.has("video")) {
+    config.hand_source = app::HandSource::video;
+    config.video = args.get("video");
+  }
+  if (args.has("render")) {
+    return fail(
+        "--render: offscreen frames need the simulated robot renderer, which this build "
+        "does not have",
+        2);
+  }
+  if (args.has("record")) {
+    return fail(
+        "--record: the episode recorder (pipeline/recorder) is not in this build; the "
+        "pipeline's recording ring is ready for it (docs/run.md)",
+        2);
+  }
+
+  app::Pipeline pipeline;
+  if (Status s = pipeline.build(config); !s) return fail(s.message(), 1);
+  install_stop_signal_handlers();
+  std::printf(
+      "ace run: %s (%s), control %.0f Hz, vision %.0f Hz, commands %.0f Hz, backend %s, %s\n",
+      config.platform.c_str(), config.source.c_str(), config.rate_hz, config.vision_rate_hz,
+      config.command_rate_hz, app::to_string(config.backend),
+      duration > 0 ? "running" : "running until Ctrl-C");
+  if (Status s = pipeline.start(); !s) return fail(s.message(), 1);
+  if (args.has("no-gesture")) pipeline.request_start();
+
+  const bool tty = isatty(STDOUT_FILENO) != 0 && !args.has("quiet");
+  KeyReader keys;
+  bool estopped = false;
+  const Nanos t0 = monotonic_now();
+  char line[512];
+  Nanos next_plain = t0 + kNanosPerSecond;
+  while (!stop_requested() && !pipeline.failed()) {
+    const Nanos now = monotonic_now();
+    const double elapsed = static_cast<double>(now - t0) * 1e-9;
+    if (duration > 0 && elapsed >= duration) break;
+    const int k = keys.key();
+    if ((k == 'e' || k == ' ') && !estopped) {
+      pipeline.trigger_estop();
+      estopped = true;
+      std::printf("\nace run: EMERGENCY STOP: the robot is stopped and commands are blocked\n");
+    } else if (k == 's') {
+      pipeline.request_start();
+    }
+    pipeline.format_status(line, sizeof line, elapsed);
+    if (tty) {
+      std::printf("\r%s   ", line);
+      std::fflush(stdout);
+    } else if (!args.has("quiet") && now >= next_plain) {
+      std::printf("%s\n", line);
+      next_plain += kNanosPerSecond;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  const double ran = static_cast<double>(monotonic_now() - t0) * 1e-9;
+  pipeline.stop();
+  if (tty) std::printf("\n");
+  if (stop_requested())
+    std::printf("ace run: stopped by signal %d; the robot was stopped\n", stop_signal());
+  const bool link_lost = pipeline.failed();
+  if (link_lost) std::fprintf(stderr, "ace run: %s\n", pipeline.failure().c_str());
+  std::printf("\n");
+  pipeline.print_summary(stdout);
+  if (!config.telemetry_file.empty()) {
+    if (Status s = pipeline.write_telemetry(config.telemetry_file, ran); !s) {
+      std::fprintf(stderr, "ace run: %s\n", s.message().c_str());
+    } else {
+      std::printf("  latency telemetry: %s (scripts/latency-report %s)\n",
+                  config.telemetry_file.c_str(), config.telemetry_file.c_str());
+    }
+  }
+  if (pipeline.allocations_after_start() != 0) {
+    std::fprintf(stderr, "ace run: FAIL: %llu heap allocations inside the loops after start\n",
+                 static_cast<unsigned long long>(pipeline.allocations_after_start()));
+    return 1;
+  }
+  return link_lost ? 3 : 0;
 }
 
 }  // namespace ace::cmd

@@ -1,0 +1,60 @@
+#pragma once
+// The teleoperation pipeline's fault bits: each a stable name and a one-line message saying
+// what happened and what the pipeline did. Raised and cleared lock-free from any loop; a
+// latched copy keeps short faults for the summary (the same scheme as the executive's word).
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+
+#define ACE_APP_FAULTS(X)                                                                        \
+  X(ExoStale, "exo_stale", "exoskeleton data is stale; the arm holds its last target")           \
+  X(ExoBus, "exo_bus", "an exoskeleton bus cycle failed; the last good sample is kept")          \
+  X(HandLost, "hand_lost", "no hand in view; the hand or gripper holds its last target")         \
+  X(SphereClamped, "sphere_clamped",                                                             \
+    "a mapped target left the safety sphere; it was projected onto the sphere")                  \
+  X(IkUnreachable, "ik_unreachable", "IK missed the target; the closest reachable pose is sent") \
+  X(WatchdogHold, "watchdog_hold", "robot commands went stale; the arm decelerated and holds")   \
+  X(EnableRefused, "enable_refused",                                                             \
+    "safe enable refused: the first target is too far from the measured position")               \
+  X(RobotLinkLost, "robot_link_lost", "the robot link failed; the robot was stopped")            \
+  X(EStop, "estop", "emergency stop: the robot was stopped and commands are blocked")            \
+  X(RingDrop, "ring_drop", "a ring between stages was full; the newest message was dropped")
+
+namespace ace::app {
+
+enum class AppFault : std::uint8_t {
+#define ACE_APP_FAULT_ENUM(id, name, message) id,
+  ACE_APP_FAULTS(ACE_APP_FAULT_ENUM)
+#undef ACE_APP_FAULT_ENUM
+      Count
+};
+
+const char* app_fault_name(AppFault f) noexcept;
+const char* app_fault_message(AppFault f) noexcept;
+
+class AppFaults {
+ public:
+  static constexpr std::uint32_t bit(AppFault f) noexcept {
+    return std::uint32_t{1} << static_cast<unsigned>(f);
+  }
+  void raise(AppFault f) noexcept {
+    active_.fetch_or(bit(f), std::memory_order_relaxed);
+    latched_.fetch_or(bit(f), std::memory_order_relaxed);
+  }
+  void clear(AppFault f) noexcept { active_.fetch_and(~bit(f), std::memory_order_relaxed); }
+  void set(AppFault f, bool on) noexcept { on ? raise(f) : clear(f); }
+  bool active(AppFault f) const noexcept { return (active_bits() & bit(f)) != 0; }
+  bool latched(AppFault f) const noexcept { return (latched_bits() & bit(f)) != 0; }
+  std::uint32_t active_bits() const noexcept { return active_.load(std::memory_order_relaxed); }
+  std::uint32_t latched_bits() const noexcept { return latched_.load(std::memory_order_relaxed); }
+
+ private:
+  std::atomic<std::uint32_t> active_{0};
+  std::atomic<std::uint32_t> latched_{0};
+};
+
+// Comma-separated names of the set bits ("none"), truncated to fit; allocation-free.
+std::size_t format_app_faults(std::uint32_t bits, char* out, std::size_t size) noexcept;
+
+}  // namespace ace::app

@@ -1,0 +1,57 @@
+#pragma once
+// The messages between the pipeline's stages. Each is Stamped: the header's stamp is the
+// CLOCK_MONOTONIC time the underlying data was captured (encoder reply, camera frame), so
+// every later stage can measure its age and the latency to the robot command.
+
+#include <array>
+#include <cstdint>
+
+#include "firmware_like/latest_value.hpp"
+#include "firmware_like/message.hpp"
+#include "firmware_like/spsc_ring.hpp"
+#include "hal/robot/robot_types.hpp"
+
+namespace ace::app {
+
+// One exoskeleton arm's wrist pose (FK of the encoder angles), operator frame.
+struct WristSample {
+  bool valid = false;  // a fresh, recent encoder sample; false: the arm must hold
+  std::array<double, 3> position{};
+  std::array<double, 9> rotation{};  // row-major
+  std::array<double, 6> joints{};    // exoskeleton joint angles [rad]
+};
+using WristMsg = Stamped<WristSample>;
+using WristRing = SpscRing<WristMsg, 8>;
+
+// One camera's hand: wrist-frame keypoints and the robot hand's retargeted joints.
+struct HandFrame {
+  bool present = false;
+  std::array<std::array<float, 3>, 21> keypoints{};  // MediaPipe order, wrist frame [m]
+  std::uint8_t joint_count = 0;                      // retargeted robot-hand joints
+  std::array<double, robot::kMaxHandJoints> joints{};
+  Nanos processed = 0;  // when the hand stage finished with the frame
+};
+using HandMsg = Stamped<HandFrame>;
+using HandChannel = LatestValue<HandMsg>;
+
+// Base velocity for a mobile base (B1), robot frame.
+struct BaseVelocity {
+  double vx = 0.0;  // [m/s] forward
+  double vy = 0.0;  // [m/s] left
+  double wz = 0.0;  // [rad/s]
+};
+
+// One robot arm's command as the motion stage produced it, before the safety chain.
+struct ArmCommand {
+  robot::RobotCommand command;  // stamp: the encoder capture time it was computed from
+  bool arm_valid = false;       // false: nothing usable yet (hold)
+  Nanos hand_capture = 0;       // camera capture stamp of the hand targets (0: none yet)
+  std::uint64_t hand_seq = 0;   // sequence of the hand message they came from
+  bool outside_sphere = false;  // the mapping projected the target onto the safety sphere
+  bool ik_unreachable = false;
+  BaseVelocity base;
+};
+using CommandMsg = Stamped<ArmCommand>;
+using CommandRing = SpscRing<CommandMsg, 16>;
+
+}  // namespace ace::app

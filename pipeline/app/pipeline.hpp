@@ -1,0 +1,121 @@
+#pragma once
+// The whole teleoperation pipeline of `ace run`, assembled from a RunConfig:
+//
+//   control loop (rate_hz):  exo left -> exo right -> motion (mapper + IK) -> robot left/right
+//   vision loop (camera rate): hand left -> hand right (keypoints + retargeting)
+//
+// joined by rings (wrist poses, commands) and latest-value channels (hands). build() creates
+// everything, including the in-process emulators and mocks of the simulated rig; start()
+// configures and activates every stage and starts the loops; nothing allocates after that.
+
+#include <array>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "firmware_like/executive.hpp"
+#include "firmware_like/fault.hpp"
+#include "firmware_like/loop.hpp"
+#include "hal/dynamixel/emulator.hpp"
+#include "hal/robot/robot_backend.hpp"
+#include "hal/xarm/mock_server.hpp"
+#include "pipeline/app/app_faults.hpp"
+#include "pipeline/app/arm_solver.hpp"
+#include "pipeline/app/exo_stage.hpp"
+#include "pipeline/app/hand_stage.hpp"
+#include "pipeline/app/latency.hpp"
+#include "pipeline/app/messages.hpp"
+#include "pipeline/app/motion_stage.hpp"
+#include "pipeline/app/robot_stage.hpp"
+#include "pipeline/app/run_config.hpp"
+#include "pipeline/app/sim_arm.hpp"
+
+namespace ace::app {
+
+class Pipeline {
+ public:
+  Pipeline();
+  ~Pipeline();
+  Pipeline(const Pipeline&) = delete;
+  Pipeline& operator=(const Pipeline&) = delete;
+
+  Status build(const RunConfig& config);
+  // For the recorder: sent commands (both arms) go to this ring. Call before start().
+  SentCommandRing& enable_recording();
+  Status start();
+  void stop() noexcept;
+
+  // Any thread.
+  void trigger_estop() noexcept;
+  void request_start() noexcept;
+  // True when the run cannot go on (robot link lost); reason() says why.
+  bool failed() const noexcept;
+  std::string failure() const;
+
+  // One status line (no newline), allocation-free.
+  void format_status(char* out, std::size_t size, double elapsed_s) noexcept;
+  void print_summary(std::FILE* out);
+  Status write_telemetry(const std::string& path, double duration_s) const;
+
+  // Inspection (tests, benchmark). Sides: exo arm for emulators and hands, robot arm otherwise.
+  const RunConfig& config() const noexcept { return config_; }
+  AppFaults& faults() noexcept { return faults_; }
+  const LatencyTelemetry& telemetry() const noexcept { return *telemetry_; }
+  Loop& control_loop() noexcept { return *control_; }
+  Loop& vision_loop() noexcept { return *vision_; }
+  std::uint64_t allocations_after_start() const noexcept;
+  std::uint64_t ring_drops() const noexcept;
+  dxl::Emulator* exo_emulator(int exo_side) noexcept {
+    return emulators_[static_cast<std::size_t>(exo_side)].get();
+  }
+  ExoStage* exo_stage(int exo_side) noexcept {
+    return exo_[static_cast<std::size_t>(exo_side)].get();
+  }
+  HandStage* hand_stage(int exo_side) noexcept {
+    return hands_[static_cast<std::size_t>(exo_side)].get();
+  }
+  MotionStage& motion() noexcept { return *motion_; }
+  RobotStage* robot_stage(int robot_side) noexcept {
+    return robots_[static_cast<std::size_t>(robot_side)].get();
+  }
+  xarm::MockServer* xarm_mock(int robot_side) noexcept {
+    return mocks_[static_cast<std::size_t>(robot_side)].get();
+  }
+  SimArm* sim_arm(int robot_side) noexcept { return sims_[static_cast<std::size_t>(robot_side)]; }
+  ArmSolver* solver(int robot_side) noexcept {
+    return solvers_[static_cast<std::size_t>(robot_side)].get();
+  }
+
+ private:
+  Status build_exo(int e);
+  Status build_robot_arm(int r);
+
+  RunConfig config_;
+  AppFaults faults_;
+  FaultWord loop_faults_;
+  std::unique_ptr<LatencyTelemetry> telemetry_;
+  MonotonicClock clock_;
+  std::array<std::unique_ptr<dxl::Emulator>, 2> emulators_;
+  std::array<std::unique_ptr<xarm::MockServer>, 2> mocks_;
+  std::array<std::unique_ptr<robot::RobotBackend>, 2> backends_;
+  std::array<SimArm*, 2> sims_{};
+  std::array<int, 2> hand_joints_{};
+  std::array<std::unique_ptr<ArmSolver>, 2> solvers_;
+  std::array<std::unique_ptr<WristRing>, 2> wrist_rings_;
+  std::array<std::unique_ptr<HandChannel>, 2> hand_channels_;
+  std::array<std::unique_ptr<CommandRing>, 2> command_rings_;
+  std::unique_ptr<SentCommandRing> record_ring_;
+  std::array<std::unique_ptr<ExoStage>, 2> exo_;
+  std::array<std::unique_ptr<HandStage>, 2> hands_;
+  std::unique_ptr<MotionStage> motion_;
+  std::array<std::unique_ptr<RobotStage>, 2> robots_;
+  std::unique_ptr<Loop> control_;
+  std::unique_ptr<Loop> vision_;
+  std::unique_ptr<Executive> executive_;
+  LoopSnapshot control_snapshot_{};
+  LoopSnapshot vision_snapshot_{};
+  bool built_ = false;
+  bool started_ = false;
+};
+
+}  // namespace ace::app

@@ -1,0 +1,336 @@
+#include "pipeline/app/run_config.hpp"
+
+#include <cmath>
+
+#include "pipeline/app/yaml_map.hpp"
+#include "pipeline/mapping/mode_mapper.hpp"
+
+namespace ace::app {
+
+const char* to_string(ExoSource s) {
+  return s == ExoSource::emulator ? "emulator" : "serial";
+}
+const char* to_string(HandSource s) {
+  switch (s) {
+    case HandSource::scripted:
+      return "scripted";
+    case HandSource::video:
+      return "video";
+    case HandSource::none:
+      return "none";
+  }
+  return "?";
+}
+const char* to_string(EndEffector e) {
+  switch (e) {
+    case EndEffector::none:
+      return "none";
+    case EndEffector::gripper:
+      return "gripper";
+    case EndEffector::ability_hand:
+      return "ability_hand";
+    case EndEffector::inspire_hand:
+      return "inspire_hand";
+  }
+  return "?";
+}
+const char* to_string(BackendKind b) {
+  switch (b) {
+    case BackendKind::xarm_mock:
+      return "xarm_mock";
+    case BackendKind::xarm:
+      return "xarm";
+    case BackendKind::sim:
+      return "sim";
+  }
+  return "?";
+}
+
+RunConfig default_run_config() {
+  RunConfig c;
+  c.exo[0].model = "robots/exo/left_arm.yaml";
+  c.exo[1].model = "robots/exo/right_arm.yaml";
+  c.exo[0].motion_seed = 11;
+  c.exo[1].motion_seed = 12;
+  c.mapping =
+      mapping::reference_config(mapping::ReferenceRobot::xarm_ability, mapping::Mode::normal);
+  // The mapping counts cycles of the control loop: hold 1 s, ramp 0.5 s at 1 kHz.
+  c.mapping.hold_cycles = 1000;
+  c.mapping.ramp_cycles = 500;
+  for (int s = 0; s < 2; ++s) {
+    RobotArmSettings& a = c.arm[s];
+    a.model = "robots/xarm7/xarm7.yaml";
+    a.end_effector = EndEffector::ability_hand;
+    // Two xArm7s side by side, 0.8 m apart, facing +x of the robot root frame.
+    a.base_position = Eigen::Vector3d(0.0, s == 0 ? 0.4 : -0.4, 0.0);
+  }
+  return c;
+}
+
+namespace {
+
+Status read_exo_arm(const YamlMap& parent, const char* key, ExoArmSettings& a) {
+  YamlMap m;
+  if (Status s = parent.map(key, m); !s) return s;
+  if (Status s =
+          m.check_keys({"enabled", "model", "port", "calibration", "motion_seed", "motion_csv"});
+      !s)
+    return s;
+  for (Status s :
+       {m.read("enabled", a.enabled), m.read("model", a.model), m.read("port", a.port),
+        m.read("calibration", a.calibration), m.read("motion_seed", a.motion_seed, 0, 1 << 30),
+        m.read("motion_csv", a.motion_csv)}) {
+    if (!s) return s;
+  }
+  return Status::ok();
+}
+
+Status read_robot_arm(const YamlMap& parent, const char* key, RobotArmSettings& a) {
+  YamlMap m;
+  if (Status s = parent.map(key, m); !s) return s;
+  if (Status s = m.check_keys({"enabled", "model", "tip", "base_position", "base_rpy",
+                               "end_effector", "host", "control_port", "report_port"});
+      !s)
+    return s;
+  std::string ee = to_string(a.end_effector);
+  for (Status s :
+       {m.read("enabled", a.enabled), m.read("model", a.model), m.read("tip", a.tip),
+        m.read("base_position", a.base_position), m.read("base_rpy", a.base_rpy),
+        m.read_choice("end_effector", ee, {"none", "gripper", "ability_hand", "inspire_hand"}),
+        m.read("host", a.host), m.read("control_port", a.control_port, 1, 65535),
+        m.read("report_port", a.report_port, 1, 65535)}) {
+    if (!s) return s;
+  }
+  a.end_effector = ee == "gripper"        ? EndEffector::gripper
+                   : ee == "ability_hand" ? EndEffector::ability_hand
+                   : ee == "inspire_hand" ? EndEffector::inspire_hand
+                                          : EndEffector::none;
+  return Status::ok();
+}
+
+Status read_mapping_arm(const YamlMap& parent, const char* key, mapping::ArmMappingConfig& a) {
+  YamlMap m;
+  if (Status s = parent.map(key, m); !s) return s;
+  if (Status s = m.check_keys({"enabled", "pos_scale", "center", "radius", "wrist_init_pos",
+                               "position_min", "position_max", "contact_operator_point",
+                               "contact_target_point", "filter_alpha"});
+      !s)
+    return s;
+  double scale = a.position_scale.x();
+  const bool has_scale = m.has("pos_scale");
+  for (Status s :
+       {m.read("enabled", a.enabled), m.read("pos_scale", scale, 1e-3, 100.0),
+        m.read("center", a.workspace_center), m.read("radius", a.workspace_radius, 1e-3, 10.0),
+        m.read("wrist_init_pos", a.initial_position), m.read("position_min", a.position_min),
+        m.read("position_max", a.position_max),
+        m.read("contact_operator_point", a.contact_operator_point),
+        m.read("contact_target_point", a.contact_target_point),
+        m.read("filter_alpha", a.filter.alpha, 1e-6, 1.0)}) {
+    if (!s) return s;
+  }
+  if (has_scale) a.position_scale.setConstant(scale);
+  return Status::ok();
+}
+
+Status read_mapping(const YamlMap& root, RunConfig& c) {
+  YamlMap m;
+  if (Status s = root.map("mapping", m); !s) return s;
+  if (Status s =
+          m.check_keys({"preset", "mode", "hold_cycles", "ramp_cycles", "start", "left", "right"});
+      !s)
+    return s;
+  std::string preset = "xarm_ability", mode = "normal";
+  if (Status s = m.read_choice("preset", preset,
+                               {"xarm_ability", "franka_gripper", "h1_inspire", "gr1_gripper"});
+      !s)
+    return s;
+  if (Status s = m.read_choice("mode", mode, {"normal", "mirror", "bimanual"}); !s) return s;
+  const mapping::ReferenceRobot robot =
+      preset == "franka_gripper" ? mapping::ReferenceRobot::franka_gripper
+      : preset == "h1_inspire"   ? mapping::ReferenceRobot::h1_inspire
+      : preset == "gr1_gripper"  ? mapping::ReferenceRobot::gr1_gripper
+                                 : mapping::ReferenceRobot::xarm_ability;
+  const mapping::Mode md = mode == "mirror"     ? mapping::Mode::mirror
+                           : mode == "bimanual" ? mapping::Mode::bimanual
+                                                : mapping::Mode::normal;
+  const int hold = c.mapping.hold_cycles, ramp = c.mapping.ramp_cycles;
+  if (m.has("preset") || m.has("mode")) {
+    c.mapping = mapping::reference_config(robot, md);
+    c.mapping.hold_cycles = hold;
+    c.mapping.ramp_cycles = ramp;
+  }
+  YamlMap start;
+  if (Status s = m.map("start", start); !s) return s;
+  if (Status s = start.check_keys({"required", "frames"}); !s) return s;
+  for (Status s : {m.read("hold_cycles", c.mapping.hold_cycles, 0, 1000000),
+                   m.read("ramp_cycles", c.mapping.ramp_cycles, 1, 1000000),
+                   start.read("required", c.mapping.start.required),
+                   start.read("frames", c.mapping.start.frames, 1, 1000000),
+                   read_mapping_arm(m, "left", c.mapping.left),
+                   read_mapping_arm(m, "right", c.mapping.right)}) {
+    if (!s) return s;
+  }
+  if (Status s = mapping::validate(c.mapping); !s) {
+    return Status::error(m.file() + ": mapping: " + s.message());
+  }
+  return Status::ok();
+}
+
+Status read_all(const YamlMap& root, RunConfig& c) {
+  if (Status s =
+          root.check_keys({"platform", "loops", "exo", "hand", "mapping", "robot", "telemetry"});
+      !s)
+    return s;
+  if (Status s = root.read("platform", c.platform); !s) return s;
+
+  YamlMap loops;
+  if (Status s = root.map("loops", loops); !s) return s;
+  if (Status s = loops.check_keys(
+          {"rate_hz", "vision_rate_hz", "command_rate_hz", "fifo_priority", "cpu"});
+      !s)
+    return s;
+  for (Status s : {loops.read("rate_hz", c.rate_hz, 1.0, 20000.0),
+                   loops.read("vision_rate_hz", c.vision_rate_hz, 1.0, 1000.0),
+                   loops.read("command_rate_hz", c.command_rate_hz, 1.0, 20000.0),
+                   loops.read("fifo_priority", c.control_fifo_priority, 0, 99),
+                   loops.read("cpu", c.control_cpu, -1, 1023)}) {
+    if (!s) return s;
+  }
+  if (c.command_rate_hz > c.rate_hz) {
+    return loops.error("command_rate_hz", "must not exceed rate_hz");
+  }
+
+  YamlMap exo;
+  if (Status s = root.map("exo", exo); !s) return s;
+  if (Status s = exo.check_keys({"source", "stale_after_ms", "left", "right"}); !s) return s;
+  std::string exo_source = to_string(c.exo_source);
+  for (Status s : {exo.read_choice("source", exo_source, {"emulator", "serial"}),
+                   exo.read("stale_after_ms", c.exo_stale_after_ms, 0.1, 10000.0),
+                   read_exo_arm(exo, "left", c.exo[0]), read_exo_arm(exo, "right", c.exo[1])}) {
+    if (!s) return s;
+  }
+  c.exo_source = exo_source == "serial" ? ExoSource::serial : ExoSource::emulator;
+
+  YamlMap hand;
+  if (Status s = root.map("hand", hand); !s) return s;
+  if (Status s =
+          hand.check_keys({"source", "video", "model_dir", "stale_after_ms", "script_phase_s"});
+      !s)
+    return s;
+  std::string hand_source = to_string(c.hand_source);
+  for (Status s : {hand.read_choice("source", hand_source, {"scripted", "video", "none"}),
+                   hand.read("video", c.video), hand.read("model_dir", c.model_dir),
+                   hand.read("stale_after_ms", c.hand_stale_after_ms, 1.0, 10000.0),
+                   hand.read("script_phase_s", c.script_phase_s, 0.1, 3600.0)}) {
+    if (!s) return s;
+  }
+  c.hand_source = hand_source == "video"  ? HandSource::video
+                  : hand_source == "none" ? HandSource::none
+                                          : HandSource::scripted;
+
+  if (Status s = read_mapping(root, c); !s) return s;
+
+  YamlMap robot;
+  if (Status s = root.map("robot", robot); !s) return s;
+  if (Status s = robot.check_keys({"backend", "velocity_scale", "max_acceleration",
+                                   "enable_threshold", "watchdog_ms", "base", "left", "right"});
+      !s)
+    return s;
+  std::string backend = to_string(c.backend);
+  YamlMap base;
+  if (Status s = robot.map("base", base); !s) return s;
+  if (Status s = base.check_keys({"control", "speed"}); !s) return s;
+  std::string base_control = c.base == BaseControl::hand_gestures ? "hand_gestures" : "none";
+  for (Status s :
+       {robot.read_choice("backend", backend, {"xarm_mock", "xarm", "sim"}),
+        robot.read("velocity_scale", c.velocity_scale, 0.01, 1.0),
+        robot.read("max_acceleration", c.max_acceleration, 0.1, 1000.0),
+        robot.read("enable_threshold", c.enable_threshold, 0.0, 10.0),
+        robot.read("watchdog_ms", c.watchdog_ms, 1.0, 10000.0),
+        base.read_choice("control", base_control, {"none", "hand_gestures"}),
+        base.read("speed", c.base_speed, 0.0, 2.0), read_robot_arm(robot, "left", c.arm[0]),
+        read_robot_arm(robot, "right", c.arm[1])}) {
+    if (!s) return s;
+  }
+  c.backend = backend == "xarm"  ? BackendKind::xarm
+              : backend == "sim" ? BackendKind::sim
+                                 : BackendKind::xarm_mock;
+  c.base = base_control == "hand_gestures" ? BaseControl::hand_gestures : BaseControl::none;
+
+  YamlMap telemetry;
+  if (Status s = root.map("telemetry", telemetry); !s) return s;
+  if (Status s = telemetry.check_keys({"file"}); !s) return s;
+  return telemetry.read("file", c.telemetry_file);
+}
+
+}  // namespace
+
+Status parse_run_config(const std::string& text, const std::string& name, RunConfig& out) {
+  YamlMap root;
+  if (Status s = parse_yaml_map(text, name, root); !s) return s;
+  RunConfig c = out;
+  c.source = name;
+  if (Status s = read_all(root, c); !s) return s;
+  if (Status s = validate(c); !s) return Status::error(name + ": " + s.message());
+  out = c;
+  return Status::ok();
+}
+
+Status load_run_config(const std::string& file, RunConfig& out) {
+  YamlMap root;
+  if (Status s = load_yaml_map(file, root); !s) return s;
+  RunConfig c = out;
+  c.source = file;
+  if (Status s = read_all(root, c); !s) return s;
+  if (Status s = validate(c); !s) return Status::error(file + ": " + s.message());
+  out = c;
+  return Status::ok();
+}
+
+Status validate(const RunConfig& c) {
+  if (Status s = mapping::validate(c.mapping); !s) return s;
+  int robot_arms = 0;
+  for (int s = 0; s < 2; ++s) {
+    const char* side = s == 0 ? "left" : "right";
+    const bool driven = s == 0 ? c.mapping.left.enabled : c.mapping.right.enabled;
+    if (driven && !c.exo[s].enabled) {
+      return Status::error(std::string("mapping.") + side + " is enabled but exo." + side +
+                           ".enabled is false");
+    }
+    if (c.exo[s].enabled && c.exo[s].model.empty()) {
+      return Status::error(std::string("exo.") + side + ".model: required for an enabled arm");
+    }
+    if (c.exo_source == ExoSource::serial && c.exo[s].enabled && c.exo[s].port.empty()) {
+      return Status::error(std::string("exo.") + side + ".port: required with exo.source serial");
+    }
+    if (c.arm[s].enabled) {
+      ++robot_arms;
+      if (c.arm[s].model.empty()) {
+        return Status::error(std::string("robot.") + side + ".model: required for an enabled arm");
+      }
+    }
+  }
+  if (robot_arms == 0) return Status::error("robot: at least one arm must be enabled");
+  // Every robot arm a mapping drives must exist.
+  for (int e = 0; e < 2; ++e) {
+    const bool driven = e == 0 ? c.mapping.left.enabled : c.mapping.right.enabled;
+    if (!driven) continue;
+    const int r =
+        static_cast<int>(mapping::robot_side(c.mapping.mode, static_cast<mapping::Side>(e)));
+    if (!c.arm[r].enabled) {
+      return Status::error(std::string("mapping.") + (e == 0 ? "left" : "right") +
+                           " drives robot." + (r == 0 ? "left" : "right") + " in mode " +
+                           mapping::to_string(c.mapping.mode) + ", which is not enabled");
+    }
+  }
+  if (c.hand_source == HandSource::video && c.video.empty()) {
+    return Status::error("hand.video: required with hand.source video");
+  }
+  if (c.base == BaseControl::hand_gestures && !c.exo[0].enabled) {
+    return Status::error(
+        "robot.base.control hand_gestures needs exo.left (the left hand's camera)");
+  }
+  return Status::ok();
+}
+
+}  // namespace ace::app

@@ -1,0 +1,101 @@
+#pragma once
+// What `ace run` builds: the exoskeleton source, the hand source, the mapping, the robot arms
+// with their hands or grippers, the robot backend and the loop rates. Loaded from
+// configs/<platform>.yaml (docs/run.md lists every key) or the built-in simulated rig.
+// Errors name the file, the line, the key and the accepted values.
+
+#include <Eigen/Dense>
+
+#include <string>
+
+#include "firmware_like/status.hpp"
+#include "pipeline/mapping/mapping_config.hpp"
+
+namespace ace::app {
+
+enum class ExoSource { emulator, serial };
+enum class HandSource { scripted, video, none };
+// What a robot arm carries at its wrist.
+enum class EndEffector { none, gripper, ability_hand, inspire_hand };
+enum class BackendKind { xarm_mock, xarm, sim };
+// B1 + Z1: the left hand's gestures walk the base (paper Fig. 4).
+enum class BaseControl { none, hand_gestures };
+
+struct ExoArmSettings {
+  bool enabled = true;
+  std::string model;        // exoskeleton arm model file (robots/exo/*.yaml)
+  std::string port;         // serial: the U2D2 (by-id path)
+  std::string calibration;  // optional calibration file (ace calib exo)
+  int motion_seed = 1;      // emulator: operator motion generator seed
+  std::string motion_csv;   // emulator: play t,q1..q6 rows instead
+};
+
+struct RobotArmSettings {
+  bool enabled = true;
+  std::string model;  // arm model file
+  std::string tip;    // tip name (empty: the model's first)
+  // The arm's base in the robot root frame (the frame the mapping's targets are given in).
+  Eigen::Vector3d base_position = Eigen::Vector3d::Zero();  // [m]
+  Eigen::Vector3d base_rpy = Eigen::Vector3d::Zero();       // [rad]
+  EndEffector end_effector = EndEffector::none;
+  std::string host = "127.0.0.1";  // xarm: the control box
+  int control_port = 502;
+  int report_port = 30003;
+};
+
+struct RunConfig {
+  std::string source = "built-in simulated rig";
+  std::string platform = "xarm7_ability";
+
+  // Loops.
+  double rate_hz = 1000.0;         // control loop
+  double vision_rate_hz = 30.0;    // hand stage (camera rate)
+  double command_rate_hz = 250.0;  // robot commands (<= rate_hz; a divisor of it is best)
+  int control_fifo_priority = 0;   // 0: normal scheduling
+  int control_cpu = -1;
+
+  // Exoskeleton.
+  ExoSource exo_source = ExoSource::emulator;
+  double exo_stale_after_ms = 20.0;  // older wrist data holds the arm
+  ExoArmSettings exo[2];             // indexed by mapping::Side of the exoskeleton arm
+
+  // Hands (one camera per exoskeleton arm).
+  HandSource hand_source = HandSource::scripted;
+  std::string video;  // hand_source video: file or image folder
+  std::string model_dir = "build/models";
+  double hand_stale_after_ms = 250.0;  // older keypoints count as "hand lost"
+  double script_phase_s = 2.0;         // scripted: seconds per pose (open, pinch, fist)
+
+  // Mapping (preset + mode + overrides).
+  mapping::MappingConfig mapping;
+
+  // Robot.
+  BackendKind backend = BackendKind::xarm_mock;
+  RobotArmSettings arm[2];         // indexed by mapping::Side of the robot arm
+  double velocity_scale = 0.5;     // of each joint's model velocity limit
+  double max_acceleration = 20.0;  // [rad/s^2] per joint
+  double enable_threshold = 4.0;   // [rad] safe enable: first target vs measured
+  double watchdog_ms = 50.0;       // commands older than this hold the arm
+  BaseControl base = BaseControl::none;
+  double base_speed = 0.3;  // [m/s] fixed walking speed of the gesture command
+
+  std::string telemetry_file = "ace-run-latency.txt";
+};
+
+const char* to_string(ExoSource s);
+const char* to_string(HandSource s);
+const char* to_string(EndEffector e);
+const char* to_string(BackendKind b);
+
+// The simulated rig: xArm7 + Ability hands, normal mode, emulated exoskeleton, scripted hands,
+// xArm mock controllers in-process.
+RunConfig default_run_config();
+
+// Reads a run configuration file over the defaults. Every key is checked.
+Status load_run_config(const std::string& file, RunConfig& out);
+Status parse_run_config(const std::string& text, const std::string& name, RunConfig& out);
+
+// Cross-key checks (also run by the loaders).
+Status validate(const RunConfig& config);
+
+}  // namespace ace::app
