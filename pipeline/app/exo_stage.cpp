@@ -16,6 +16,7 @@ Status ExoStage::configure() {
   q_ = kinematics::Model<8>::Config::Zero(model_.dof());
   dxl::ExoBusConfig bus;
   bus.port = config_.port;
+  bus.cycle_timeout_ns = config_.cycle_timeout;
   if (!config_.calibration_file.empty()) {
     calib::ArmCalibration c;
     if (Status s = calib::load_calibration(config_.calibration_file, c); !s) return s;

@@ -22,6 +22,7 @@ struct ExoStageConfig {
   std::string model_file;
   std::string calibration_file;  // empty: sign +1, offset 0 (the emulator's convention)
   Nanos stale_after = 20 * kNanosPerMilli;
+  Nanos cycle_timeout = 0;  // 0: the driver's bound (wire time + latency timers + 2 ms)
 };
 
 class ExoStage final : public Stage {

@@ -61,6 +61,9 @@ Status Pipeline::build_exo(int e) {
   c.model_file = a.model;
   c.calibration_file = a.calibration;
   c.stale_after = static_cast<Nanos>(config_.exo_stale_after_ms * 1e6);
+  // The emulator answers at once over its pty: a lost reply must not cost the loop its period.
+  if (config_.exo_source == ExoSource::emulator)
+    c.cycle_timeout = period_of(config_.rate_hz) * 3 / 10;
   wrist_rings_[static_cast<std::size_t>(e)] = std::make_unique<WristRing>();
   exo_[static_cast<std::size_t>(e)] = std::make_unique<ExoStage>(
       c, *wrist_rings_[static_cast<std::size_t>(e)], faults_, *telemetry_);

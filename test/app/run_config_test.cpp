@@ -1,0 +1,93 @@
+// Run configurations: defaults, every shipped platform file, and error messages that name the
+// file, the line, the key and the accepted values.
+
+#include <string>
+
+#include "pipeline/app/run_config.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using namespace ace;
+
+namespace {
+// yaml-cpp allocates static state on first use; do it before CppUTest's leak accounting.
+const bool kWarm = [] {
+  app::RunConfig c = app::default_run_config();
+  (void)app::parse_run_config("platform: warm\nloops: {rate_hz: 500}\n", "warm", c);
+  (void)app::parse_run_config("a: [", "warm", c);
+  return true;
+}();
+
+std::string error_of(const std::string& text) {
+  app::RunConfig c = app::default_run_config();
+  const Status s = app::parse_run_config(text, "test.yaml", c);
+  CHECK_FALSE(s.is_ok());
+  return s.message();
+}
+}  // namespace
+
+TEST_GROUP(RunConfig){};
+
+TEST(RunConfig, DefaultIsTheSimulatedXarmAbilityRig) {
+  const app::RunConfig c = app::default_run_config();
+  CHECK(app::validate(c).is_ok());
+  CHECK(c.backend == app::BackendKind::xarm_mock);
+  CHECK(c.mapping.mode == mapping::Mode::normal);
+  CHECK(c.arm[0].end_effector == app::EndEffector::ability_hand);
+  CHECK(c.hand_source == app::HandSource::scripted);
+  DOUBLES_EQUAL(1000.0, c.rate_hz, 0.0);
+}
+
+TEST(RunConfig, EveryPlatformFileLoads) {
+  const char* files[] = {"configs/xarm7_ability.yaml", "configs/xarm7_ability_mirror.yaml",
+                         "configs/h1_inspire.yaml",    "configs/h1_inspire_mirror.yaml",
+                         "configs/b1_z1.yaml",         "configs/franka_gripper_bimanual.yaml",
+                         "configs/gr1_gripper.yaml",   "configs/single_arm_demo.yaml"};
+  for (const char* f : files) {
+    app::RunConfig c = app::default_run_config();
+    const Status s = app::load_run_config(f, c);
+    if (!s) FAIL(s.message().c_str());
+    STRCMP_EQUAL(f, c.source.c_str());
+  }
+  app::RunConfig mirror = app::default_run_config();
+  CHECK(app::load_run_config("configs/h1_inspire_mirror.yaml", mirror).is_ok());
+  CHECK(mirror.mapping.mode == mapping::Mode::mirror);
+  app::RunConfig b1 = app::default_run_config();
+  CHECK(app::load_run_config("configs/b1_z1.yaml", b1).is_ok());
+  CHECK(b1.base == app::BaseControl::hand_gestures);
+  CHECK_FALSE(b1.arm[0].enabled);
+}
+
+TEST(RunConfig, UnknownKeyNamesFileLineKeyAndAcceptedKeys) {
+  const std::string m = error_of("platform: x\nloops:\n  rate: 500\n");
+  STRCMP_CONTAINS("test.yaml:3: key 'loops.rate': unknown key", m.c_str());
+  STRCMP_CONTAINS("accepted: rate_hz, vision_rate_hz", m.c_str());
+}
+
+TEST(RunConfig, BadChoiceListsTheAcceptedValues) {
+  const std::string m = error_of("robot:\n  backend: ur5\n");
+  STRCMP_CONTAINS("test.yaml:2: key 'robot.backend': 'ur5' is not accepted", m.c_str());
+  STRCMP_CONTAINS("xarm_mock, xarm, sim", m.c_str());
+  const std::string e = error_of("robot:\n  left: {end_effector: claw}\n");
+  STRCMP_CONTAINS("key 'robot.left.end_effector'", e.c_str());
+  STRCMP_CONTAINS("none, gripper, ability_hand, inspire_hand", e.c_str());
+}
+
+TEST(RunConfig, OutOfRangeAndMalformedValues) {
+  STRCMP_CONTAINS("key 'loops.rate_hz': must be in [1, 20000] (got 0)",
+                  error_of("loops: {rate_hz: 0}\n").c_str());
+  STRCMP_CONTAINS("key 'exo.left.enabled': must be true or false",
+                  error_of("exo:\n  left: {enabled: maybe}\n").c_str());
+  STRCMP_CONTAINS("key 'robot.left.base_position': must be a list of 3 numbers",
+                  error_of("robot:\n  left: {base_position: [1, 2]}\n").c_str());
+  STRCMP_CONTAINS("test.yaml:2:1:", error_of("loops: [\n").c_str());
+  STRCMP_CONTAINS("key 'loops.command_rate_hz': must not exceed rate_hz",
+                  error_of("loops: {rate_hz: 100, command_rate_hz: 200}\n").c_str());
+}
+
+TEST(RunConfig, CrossKeyRules) {
+  STRCMP_CONTAINS("drives robot.left", error_of("robot:\n  left: {enabled: false}\n").c_str());
+  STRCMP_CONTAINS("mapping: mapping key 'left.",
+                  error_of("mapping:\n  left: {radius: 0.001}\n").c_str());
+  STRCMP_CONTAINS("hand.video: required", error_of("hand: {source: video}\n").c_str());
+}
