@@ -1,7 +1,8 @@
 #pragma once
 // YUYV (packed 4:2:2) to 24-bit RGB or BGR with the BT.601 limited-range matrix, in 8.8 fixed
 // point (the integer form of R = 1.164(Y-16) + 1.596(V-128), G = 1.164(Y-16) - 0.391(U-128)
-// - 0.813(V-128), B = 1.164(Y-16) + 2.018(U-128)). Plain C++, no allocation.
+// - 0.813(V-128), B = 1.164(Y-16) + 2.018(U-128)). Plain C++ with compile-time tables, no
+// allocation.
 
 #include <cstddef>
 #include <cstdint>
