@@ -86,6 +86,12 @@ Status HandKinematics::build(const kinematics::ModelSpec& spec,
       driven_order.push_back(static_cast<int>(js - spec.joints.begin()));
     }
     point.q_local = ChainModel::Config::Zero(point.model.dof());
+    if (point.model.dof() == 0) {
+      if (!kinematics::forward_kinematics(point.model, point.data, point.q_local)) {
+        return Status::error(context + ": forward kinematics of frame '" + frames[p] + "' failed");
+      }
+      point.fixed_position = point.data.tip_position;
+    }
     point.jacobian = ChainModel::Jacobian::Zero(6, point.model.dof());
   }
   // Model-file order, so the expanded vector reads like the file.
@@ -143,6 +149,11 @@ bool HandKinematics::evaluate_point(int p, const HandConfig& q, Eigen::Vector3d&
                                     PointJacobian* jacobian) {
   Point& point = points_[static_cast<std::size_t>(p)];
   const int n = point.model.dof();
+  if (n == 0) {  // the palm: computed once in build()
+    position = point.fixed_position;
+    if (jacobian != nullptr) jacobian->setZero(3, dof_);
+    return true;
+  }
   for (int v = 0; v < n; ++v) point.q_local[v] = q[point.global[static_cast<std::size_t>(v)]];
   if (jacobian == nullptr) {
     if (!kinematics::forward_kinematics(point.model, point.data, point.q_local)) return false;

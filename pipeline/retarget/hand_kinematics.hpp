@@ -77,6 +77,7 @@ class HandKinematics {
     ChainModel::Jacobian jacobian;
     std::array<int, kMaxChainJoints> global{};  // local variable -> global joint index
     std::uint32_t mask = 0;
+    Eigen::Vector3d fixed_position = Eigen::Vector3d::Zero();  // frames no joint moves
   };
   std::array<Point, kMaxHandPoints> points_{};
   std::array<std::string, kMaxHandJoints> joint_names_{};

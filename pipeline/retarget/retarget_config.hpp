@@ -57,8 +57,8 @@ struct RetargetConfig {
   double step_tolerance = 1e-9;       // [rad] stop when the accepted step is this small
   double gradient_tolerance = 1e-10;  // stop when the projected gradient is this small
   // Stop when a step lowers (or the Gauss-Newton model predicts it would lower) E by less than
-  // this: 1e-10 is a residual change of about 5 um on one vector.
-  double value_tolerance = 1e-10;
+  // this: on a 1 cm residual of a five-vector hand, 1e-8 is a change of about 0.1 um.
+  double value_tolerance = 1e-8;
 };
 
 RetargetConfig ability_hand_config(Side side);
