@@ -166,7 +166,13 @@ void VectorRetargeter::term(int i, bool with_jacobian, Terms& t) const {
     t.value += w * (d - 0.5 * delta);
     t.weight[k] = w / d;
   }
-  if (with_jacobian) t.jacobian[k] = point_jacobians_[p] - point_jacobians_[o];
+  if (with_jacobian) {
+    if (kinematics_.point_joints(static_cast<int>(o)) == 0) {
+      t.jacobian[k] = point_jacobians_[p];  // fixed origin (the palm)
+    } else {
+      t.jacobian[k] = point_jacobians_[p] - point_jacobians_[o];
+    }
+  }
 }
 
 bool VectorRetargeter::evaluate(const HandConfig& q, const HandConfig& q_prev, bool with_jacobian,
