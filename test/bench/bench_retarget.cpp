@@ -3,7 +3,8 @@
 // objective, bounds, start and smoothness anchor, frame by frame.
 //
 // Keypoints: a recorded sequence when $ACE_RETARGET_KEYPOINTS names a keypoint file of
-// `ace hand --out` (rows with a hand and a valid wrist frame are used), otherwise a synthetic
+// `ace hand --out` (rows with a hand and a valid wrist frame are used; e.g. the reference hand
+// video: ace hand --video human_hand_video.mp4 --out kp.csv), otherwise a synthetic
 // 621-frame sequence (the length of the reference hand video at 30 fps): the robot's own
 // fingertips along smooth joint trajectories that overshoot the joint range by 10 %, with
 // human finger lengths 0.92..1.05 x the robot's and 3 mm of keypoint noise, so most targets are
