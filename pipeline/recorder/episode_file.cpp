@@ -249,6 +249,19 @@ const std::string& EpisodeFile::path() const noexcept {
 
 Status EpisodeFile::create(const EpisodeConfig& config, Nanos start_monotonic,
                            std::unique_ptr<EpisodeFile>& out) {
+  bool created = false;
+  Status s = create_file(config, start_monotonic, out, created);
+  if (!s && created) {
+    // A half-made file (e.g. the disk filled while setting it up) is no episode: remove it.
+    out.reset();
+    std::error_code ec;
+    std::filesystem::remove(config.path, ec);
+  }
+  return s;
+}
+
+Status EpisodeFile::create_file(const EpisodeConfig& config, Nanos start_monotonic,
+                                std::unique_ptr<EpisodeFile>& out, bool& created) {
   if (Status s = validate(config); !s) return s;
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -271,6 +284,7 @@ Status EpisodeFile::create(const EpisodeConfig& config, Nanos start_monotonic,
                               H5P_DEFAULT, fapl.get()));
   if (!impl->file.valid())
     return Status::error("cannot create episode file '" + config.path + "'" + errno_text(errno));
+  created = true;
   const hid_t f = impl->file.get();
   H5Id obs = make_group(f, "observations");
   H5Id images = make_group(obs.get(), "images");

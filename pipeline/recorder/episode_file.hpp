@@ -45,6 +45,8 @@ class EpisodeFile {
  private:
   struct Impl;
   explicit EpisodeFile(std::unique_ptr<Impl> impl);
+  static Status create_file(const EpisodeConfig& config, Nanos start_monotonic,
+                            std::unique_ptr<EpisodeFile>& out, bool& created);
   std::unique_ptr<Impl> impl_;
 };
 

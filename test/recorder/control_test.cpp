@@ -1,6 +1,11 @@
 // Episode control: start, stop, discard, outcome marks, and never overwriting a file.
 
 #if __has_include(<hdf5.h>)
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <filesystem>
 #include <string>
@@ -117,5 +122,31 @@ TEST(WriteFailure, AFullDiskStopsRecordingButNotTheProducer) {
   CHECK_FALSE(rec.failed());
   CHECK_TRUE(rec.sink().offer(c));
   CHECK_TRUE(rec.stop().is_ok());
+}
+#endif
+
+#if __has_include(<hdf5.h>)
+// The file system refuses the file's first kilobyte (RLIMIT_FSIZE in a child process).
+TEST(WriteFailure, AnEpisodeThatCannotBeSetUpLeavesNoFileBehind) {
+  ace::recorder::test::TempDir dir;
+  const std::string path = dir.file("never.hdf5");
+  const pid_t pid = fork();
+  CHECK_TRUE(pid >= 0);
+  if (pid == 0) {
+    signal(SIGXFSZ, SIG_IGN);
+    const rlimit limit{1024, 1024};
+    setrlimit(RLIMIT_FSIZE, &limit);
+    Recorder rec({false});
+    const Status s = rec.start(small_config(path));
+    if (s.is_ok()) _exit(10);
+    if (s.message().find("File too large") == std::string::npos) _exit(11);
+    if (rec.sink().offer(ControlRecord{})) _exit(12);
+    _exit(0);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  CHECK_TRUE(WIFEXITED(status));
+  CHECK_EQUAL(0, WEXITSTATUS(status));
+  CHECK_FALSE(std::filesystem::exists(path));
 }
 #endif
