@@ -111,6 +111,7 @@ void EpisodeControl::carry_out(const Request& r) {
         std::scoped_lock lock(mutex_);
         path_ = episode.path;
         outcome_ = Outcome::Unknown;
+        started_ = monotonic_now();
       }
       return finish_request(s ? "recording " + episode.path : s.message());
     }
@@ -146,6 +147,7 @@ EpisodeStatus EpisodeControl::status() const {
     std::scoped_lock lock(mutex_);
     s.path = path_;
     s.outcome = outcome_;
+    s.started = started_;
     s.recorded = recorded_;
     s.pending = queue_.size() + (busy_ ? 1 : 0);
     s.message = message_;

@@ -39,6 +39,7 @@ struct EpisodeStatus {
   EpisodeState state = EpisodeState::Idle;
   std::string path;  // the current episode, else the last one
   Outcome outcome = Outcome::Unknown;
+  Nanos started = 0;           // CLOCK_MONOTONIC start of the current or last episode
   std::uint64_t recorded = 0;  // episodes stopped cleanly by this object
   std::uint64_t pending = 0;   // requests not yet carried out
   std::string message;         // result of the last request, or why recording stopped
@@ -89,6 +90,7 @@ class EpisodeControl {
   // Guarded by mutex_, published for status().
   std::string path_;
   Outcome outcome_ = Outcome::Unknown;
+  Nanos started_ = 0;
   std::uint64_t recorded_ = 0;
   std::string message_;
   std::thread worker_;

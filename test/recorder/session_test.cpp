@@ -40,6 +40,7 @@ TEST(EpisodeSession, EpisodesAreNumberedAfterTheHighestExistingOne) {
   EpisodeStatus s = control.status();
   CHECK_EQUAL(static_cast<int>(EpisodeState::Recording), static_cast<int>(s.state));
   CHECK_TRUE(s.path.find("episode_4.hdf5") != std::string::npos);
+  CHECK_TRUE(s.started > 0 && s.started <= ace::monotonic_now());
   control.stop();
   control.start();
   control.stop();
