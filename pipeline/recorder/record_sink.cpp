@@ -10,7 +10,8 @@ RecordSink::RecordSink()
       hand_(std::make_unique<HandRing>()) {}
 
 template <class Ring, class Record>
-bool RecordSink::push(std::size_t stream, Ring* ring, const Record& r) noexcept {
+bool RecordSink::push(std::size_t stream, const std::unique_ptr<Ring>& ring,
+                      const Record& r) noexcept {
   busy_[stream].store(true, std::memory_order_seq_cst);
   const bool open = recording_.load(std::memory_order_seq_cst) &&
                     (enabled_.load(std::memory_order_relaxed) & (1u << stream)) != 0;
@@ -28,18 +29,19 @@ bool RecordSink::push(std::size_t stream, Ring* ring, const Record& r) noexcept 
 }
 
 bool RecordSink::offer(const ControlRecord& r) noexcept {
-  return push(stream_index(Stream::Control), control_.get(), r);
+  return push(stream_index(Stream::Control), control_, r);
 }
 bool RecordSink::offer(const ExoRecord& r) noexcept {
-  return push(stream_index(Stream::Exo), exo_.get(), r);
+  return push(stream_index(Stream::Exo), exo_, r);
 }
 bool RecordSink::offer(const HandRecord& r) noexcept {
-  return push(stream_index(Stream::Hand), hand_.get(), r);
+  return push(stream_index(Stream::Hand), hand_, r);
 }
 bool RecordSink::offer_image(std::size_t camera, const ImageRecord& r) noexcept {
   if (camera >= kMaxCameras) return false;
-  // The ring exists whenever the camera's stream is enabled; push() looks only then.
-  return push(camera_stream(camera), images_[camera].get(), r);
+  // The ring exists whenever the camera's stream is enabled; push() reads the pointer only
+  // then (open() may be creating it while the gate is closed).
+  return push(camera_stream(camera), images_[camera], r);
 }
 
 void RecordSink::open(std::uint32_t enabled_streams) {

@@ -72,7 +72,7 @@ class RecordSink {
 
  private:
   template <class Ring, class Record>
-  bool push(std::size_t stream, Ring* ring, const Record& r) noexcept;
+  bool push(std::size_t stream, const std::unique_ptr<Ring>& ring, const Record& r) noexcept;
 
   std::unique_ptr<ControlRing> control_;
   std::unique_ptr<ExoRing> exo_;
