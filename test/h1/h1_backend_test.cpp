@@ -12,7 +12,9 @@
 
 // Lets CHECK_EQUAL print a robot error by name.
 namespace ace::robot {
-inline SimpleString StringFrom(RobotError e) { return SimpleString(robot_error_name(e)); }
+inline SimpleString StringFrom(RobotError e) {
+  return SimpleString(robot_error_name(e));
+}
 }  // namespace ace::robot
 
 using namespace ace;
@@ -224,6 +226,33 @@ TEST(H1Backend, SilentMotorIsANamedErrorAndTheOthersAreDamped) {
   STRCMP_EQUAL("motor_silent", h1_fault_name(arm->fault()));
 }
 
+TEST(H1Backend, TruncatedOrForeignRepliesDoNotKeepASilentMotorAlive) {
+  make(false);
+  configure_and_activate();
+  const robot::RobotCommand c = hold_command();
+  for (int k = 0; k < 10; ++k) CHECK_EQUAL(RobotError::None, cycle(c));
+  const double before = state.arm[1];
+  world->motors->motor(1).silent = true;
+  RobotError e = RobotError::None;
+  for (int k = 0; k < 100 && e == RobotError::None; ++k) {
+    // What a failing motor 2 might still put on the bus: a reply cut to 3 bytes, and one with
+    // its data under another identifier.
+    can::Frame cut;
+    cut.id = mit::MitMotorBusSim::kReplyId;
+    cut.len = 3;
+    cut.data[0] = 2;
+    can::Frame foreign = cut;
+    foreign.id = 0x7FF;
+    foreign.len = 6;
+    (void)world->bus->b().send(cut);
+    (void)world->bus->b().send(foreign);
+    e = cycle(c);
+  }
+  CHECK_EQUAL(RobotError::ReportTimeout, e);
+  CHECK(arm->fault() == H1Fault::MotorSilent);
+  DOUBLES_EQUAL(before, state.arm[1], 0.0);  // nothing decoded from the broken frames
+}
+
 TEST(H1Backend, SilentMotorFailsConfigureWithItsId) {
   world->motors->motor(2).silent = true;
   make(false);
@@ -296,6 +325,39 @@ TEST(H1Backend, CorruptHandRepliesAreANamedError) {
   }
   CHECK_EQUAL(RobotError::MalformedReply, e);
   CHECK(arm->fault() == H1Fault::HandCorrupt);
+}
+
+TEST(H1Backend, AHandErrorIsNamedAndClearedOnlyOnRequest) {
+  make();
+  configure_and_activate();
+  const robot::RobotCommand c = hold_command();
+  for (int k = 0; k < 30; ++k) CHECK_EQUAL(RobotError::None, cycle(c));
+  world->hand->set_u8(inspire::reg::kError + 3, 0x02);  // index finger
+  RobotError e = RobotError::None;
+  for (int k = 0; k < 400 && e == RobotError::None; ++k) e = cycle(c);
+  CHECK_EQUAL(RobotError::ControllerError, e);
+  CHECK(arm->fault() == H1Fault::HandError);
+  STRCMP_EQUAL("hand_error", h1_fault_name(arm->fault()));
+  CHECK_EQUAL(3 << 8 | 0x02, state.robot_error);
+  CHECK_EQUAL(RobotError::None, arm->safe_stop());
+  // Recovery: reconnect, clear (an explicit request), and the hand reads clean again.
+  CHECK(arm->reset().is_ok());
+  CHECK(arm->configure().is_ok());
+  CHECK(arm->clear_hand_errors().is_ok());
+  for (int k = 0; k < 200; ++k) {
+    world->tick();
+    CHECK_EQUAL(RobotError::None, arm->poll(state));
+  }
+  CHECK_EQUAL(0, world->hand->u8(inspire::reg::kError + 3));
+  CHECK(arm->hand().measurement().error_reads > 0);
+  CHECK(arm->activate().is_ok());
+}
+
+TEST(H1Backend, ClearingHandErrorsNeedsAnInactiveBackend) {
+  make();
+  CHECK_FALSE(arm->clear_hand_errors().is_ok());
+  configure_and_activate();
+  CHECK_FALSE(arm->clear_hand_errors().is_ok());
 }
 
 TEST(H1Backend, SilentHandFailsConfigure) {
