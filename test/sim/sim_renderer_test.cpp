@@ -19,6 +19,16 @@
 using namespace ace;
 using namespace ace::sim;
 
+// Under the sanitizers: Mesa's GL driver and LLVM (uninstrumented) keep process-wide
+// allocations and run their own rasteriser threads; neither is this code's to report.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:swrast_dri.so\nleak:libLLVM\nleak:libEGL_mesa\nleak:libglapi\n";
+}
+extern "C" const char* __tsan_default_suppressions() {
+  return "called_from_lib:swrast_dri.so\ncalled_from_lib:libLLVM-15.so.1\n"
+         "called_from_lib:libEGL_mesa.so.0\ncalled_from_lib:libglapi.so.0\n";
+}
+
 namespace {
 
 kinematics::Chain chain_of(const std::string& relative) {
