@@ -96,6 +96,10 @@ Status build_mjcf(const kinematics::Chain& chain, const MjcfOptions& options, st
     pedestal = buf;
   }
 
+  // Arm joints: a PD servo as a position actuator (kp) plus a velocity actuator (kv) fed the
+  // reference velocity, so a ramp is tracked without the lag of plain joint damping.
+  std::string arm_position;
+  std::string arm_velocity;
   std::string actuators;
   std::string body = "<body name=\"base\">" +
                      std::string("<geom type=\"cylinder\" size=\"0.06 0.02\" material=\"base\"/>") +
@@ -108,10 +112,11 @@ Status build_mjcf(const kinematics::Chain& chain, const MjcfOptions& options, st
                                      : chain.tip.translation();
     body += "<body name=\"" + name + "\"" + pose_attributes(j.before) + "><joint name=\"" + name +
             "\" type=\"" + (j.prismatic ? "slide" : "hinge") +
-            "\" axis=\"0 0 1\" limited=\"false\" damping=\"20\" armature=\"0.1\"/>" +
+            "\" axis=\"0 0 1\" limited=\"false\" damping=\"1\" armature=\"0.1\"/>" +
             "<geom type=\"cylinder\" size=\"0.038 0.03\" material=\"joint\"/>" +
             link_geom(next, "link");
-    actuators += "<position joint=\"" + name + "\" kp=\"400\"/>";
+    arm_position += "<position joint=\"" + name + "\" kp=\"1000\"/>";
+    arm_velocity += "<velocity joint=\"" + name + "\" kv=\"40\"/>";
   }
   body += "<body name=\"tool\"" + pose_attributes(chain.tip) + ">";
   if (options.hand_joints > 0) body += gripper(options.hand_joints, actuators);
@@ -137,8 +142,8 @@ Status build_mjcf(const kinematics::Chain& chain, const MjcfOptions& options, st
       ".2 .2 1\"/><material name=\"finger\" rgba=\".9 .5 .1 1\"/></asset><worldbody>"
       "<light pos=\"0 0 3\" dir=\"0 0 -1\" directional=\"true\"/>"
       "<geom name=\"floor\" type=\"plane\" size=\"3 3 .1\" material=\"grid\" pos=\"0 0 " +
-      std::to_string(floor_z) + "\"/>" + body + "</worldbody><actuator>" + actuators +
-      "</actuator></mujoco>";
+      std::to_string(floor_z) + "\"/>" + body + "</worldbody><actuator>" + arm_position +
+      arm_velocity + actuators + "</actuator></mujoco>";
   return Status::ok();
 }
 

@@ -3,8 +3,10 @@
 // model file can be stepped and rendered without a vendor model: one body per movable joint
 // (placed by the chain's constant transform, moving about its local z), capsules between joint
 // origins, and a two-finger gripper (hand_joints = 1) or a palm with hand_joints fingers at the
-// tip. Position actuators drive every joint; gravity is off and geoms do not collide (the arm is
-// a kinematic stand-in, not a dynamic model of the real one).
+// tip. Each arm joint has a position actuator (kp) and a velocity actuator (kv, fed the reference
+// velocity); the gripper and hand joints position actuators. Gravity is off and geoms do not
+// collide (the arm is a kinematic stand-in, not a dynamic model of the real one). Actuator order:
+// arm positions, arm velocities (chain joint order), then the hand's.
 //
 // Names in the MJCF: joints "j0".."j<n-1>" in chain order (mimic joints included), gripper
 // fingers "finger_l"/"finger_r" (slide, 0..kFingerTravel each), hand fingers "h0".."h<k-1>"

@@ -21,7 +21,6 @@ struct MujocoWorld::Impl {
   std::vector<int> leader;                     // per variable: a chain joint that it drives
   std::vector<int> hand_qpos;
   int hand = 0;
-  int arm_actuators = 0;
 
   ~Impl() {
     if (d != nullptr) mj_deleteData(d);
@@ -73,7 +72,6 @@ Status MujocoWorld::load(const kinematics::Chain& chain, const MjcfOptions& opti
   } else {
     for (int k = 0; k < impl->hand; ++k) add_hand("h" + std::to_string(k));
   }
-  impl->arm_actuators = static_cast<int>(chain.joints.size());
   mj_forward(impl->m, impl->d);
   impl_ = std::move(impl);
   return Status::ok();
@@ -117,14 +115,18 @@ void MujocoWorld::set_pose(std::span<const double> arm, std::span<const double> 
   mj_forward(impl_->m, impl_->d);
 }
 
-void MujocoWorld::set_targets(std::span<const double> arm, std::span<const double> hand) noexcept {
+void MujocoWorld::set_targets(std::span<const double> arm, std::span<const double> hand,
+                              std::span<const double> arm_velocity) noexcept {
   if (!impl_) return;
-  for (std::size_t i = 0; i < impl_->joints.size(); ++i) {
-    impl_->d->ctrl[i] = joint_value(impl_->joints[i], arm);
+  const std::size_t n = impl_->joints.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const kinematics::ChainJoint& j = impl_->joints[i];
+    impl_->d->ctrl[i] = joint_value(j, arm);
+    const auto v = static_cast<std::size_t>(j.variable);
+    impl_->d->ctrl[n + i] = v < arm_velocity.size() ? j.multiplier * arm_velocity[v] : 0.0;
   }
   for (std::size_t k = 0; k < impl_->hand_qpos.size(); ++k) {
-    impl_->d->ctrl[static_cast<std::size_t>(impl_->arm_actuators) + k] =
-        hand_value(impl_->hand, hand, k);
+    impl_->d->ctrl[2 * n + k] = hand_value(impl_->hand, hand, k);
   }
 }
 
@@ -177,7 +179,8 @@ int MujocoWorld::hand_joints() const noexcept {
   return 0;
 }
 void MujocoWorld::set_pose(std::span<const double>, std::span<const double>) noexcept {}
-void MujocoWorld::set_targets(std::span<const double>, std::span<const double>) noexcept {}
+void MujocoWorld::set_targets(std::span<const double>, std::span<const double>,
+                              std::span<const double>) noexcept {}
 void MujocoWorld::step(int) noexcept {}
 void MujocoWorld::arm_values(std::span<double>) const noexcept {}
 double MujocoWorld::time() const noexcept {

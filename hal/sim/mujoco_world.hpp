@@ -33,8 +33,10 @@ class MujocoWorld {
 
   // Exact pose: sets every joint and recomputes the scene (no dynamics).
   void set_pose(std::span<const double> arm, std::span<const double> hand) noexcept;
-  // Actuator targets for the next steps.
-  void set_targets(std::span<const double> arm, std::span<const double> hand) noexcept;
+  // Actuator targets for the next steps; `arm_velocity` (optional, per variable) is the reference
+  // velocity the servo damps toward (empty: zero).
+  void set_targets(std::span<const double> arm, std::span<const double> hand,
+                   std::span<const double> arm_velocity = {}) noexcept;
   void step(int steps = 1) noexcept;
   // The arm's current variable values.
   void arm_values(std::span<double> out) const noexcept;

@@ -3,11 +3,18 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hal/sim/mujoco_world.hpp"
 #include "pipeline/kinematics/model_yaml.hpp"
 
 namespace ace::sim {
 
 using robot::RobotError;
+
+SimBackend::SimBackend(SimConfig config) : config_(std::move(config)) {}
+
+SimBackend::~SimBackend() {
+  finalize();
+}
 
 Status SimBackend::load_model() {
   if (config_.hand_count > robot::kMaxHandJoints) {
@@ -47,6 +54,18 @@ Status SimBackend::load_model() {
     limits_[i] =
         robot::JointLimits{0.0, 1.0, config_.hand_speed, std::numeric_limits<double>::infinity()};
   }
+  if (config_.engine == SimEngine::Mujoco) {
+    kinematics::Chain chain;
+    if (Status s = kinematics::build_chain(spec, options, chain); !s) {
+      return std::move(s).context("sim");
+    }
+    MjcfOptions mjcf;
+    mjcf.hand_joints = config_.hand_count;
+    mjcf.timestep = static_cast<double>(config_.step) * 1e-9;
+    auto world = std::make_unique<MujocoWorld>();
+    if (Status s = world->load(chain, mjcf); !s) return std::move(s).context("sim");
+    world_ = std::move(world);
+  }
   model_loaded_ = true;
   return Status::ok();
 }
@@ -62,6 +81,10 @@ Status SimBackend::on_configure() {
     }
     for (std::size_t i = dof; i < joints_; ++i) flat_[i] = config_.initial_hand;
     tracker_.reset({flat_.data(), joints_}, {limits_.data(), joints_});
+    if (world_) {
+      const std::span<const double> q = tracker_.position();
+      world_->set_pose(q.first(dof), q.subspan(dof));
+    }
     pose_valid_ = true;
   }
   // Reconnecting clears the controller's error, as clearing errors on a real controller does.
@@ -93,9 +116,31 @@ void SimBackend::on_cleanup() noexcept {}
 void SimBackend::advance_to_now() noexcept {
   const Nanos now = clock().now();
   if (now <= sim_time_) return;
-  tracker_.advance(static_cast<double>(now - sim_time_) * 1e-9,
-                   static_cast<double>(config_.step) * 1e-9);
-  sim_time_ = now;
+  const double step = static_cast<double>(config_.step) * 1e-9;
+  if (!world_) {
+    tracker_.advance(static_cast<double>(now - sim_time_) * 1e-9, step);
+    sim_time_ = now;
+    return;
+  }
+  // One actuator update per MuJoCo step; a longer gap than kMaxSubsteps steps (a stalled
+  // caller) is bounded like the tracker's, and the rest of it skipped.
+  const std::size_t dof = arm_joints();
+  std::size_t steps = 0;
+  while (sim_time_ + config_.step <= now && steps < JointTracker::kMaxSubsteps) {
+    tracker_.advance(step, step);
+    const std::span<const double> q = tracker_.position();
+    world_->set_targets(q.first(dof), q.subspan(dof), tracker_.velocity().first(dof));
+    world_->step(1);
+    sim_time_ += config_.step;
+    ++steps;
+  }
+  if (steps == JointTracker::kMaxSubsteps) sim_time_ = now;
+}
+
+void SimBackend::measure() noexcept {
+  const std::span<const double> q = tracker_.position();
+  std::copy(q.begin(), q.end(), measured_.begin());
+  if (world_) world_->arm_values({measured_.data(), arm_joints()});
 }
 
 void SimBackend::inject_controller_error(std::int32_t code) noexcept {
@@ -119,7 +164,8 @@ RobotError SimBackend::on_send(const robot::RobotCommand& command) noexcept {
 RobotError SimBackend::on_poll(robot::RobotState& out) noexcept {
   advance_to_now();
   const std::size_t dof = arm_joints();
-  const std::span<const double> q = tracker_.position();
+  measure();
+  const std::span<const double> q{measured_.data(), joints_};
   out.stamp = sim_time_;
   out.arm_count = static_cast<std::uint8_t>(dof);
   out.hand_count = config_.hand_count;
@@ -140,8 +186,9 @@ RobotError SimBackend::on_safe_stop() noexcept {
 }
 
 Eigen::Isometry3d SimBackend::tip_pose() noexcept {
+  measure();
   ArmModel::Config q(model_.dof());
-  for (int i = 0; i < model_.dof(); ++i) q[i] = tracker_.position()[static_cast<std::size_t>(i)];
+  for (int i = 0; i < model_.dof(); ++i) q[i] = measured_[static_cast<std::size_t>(i)];
   kinematics::forward_kinematics(model_, data_, q);
   return data_.tip_pose();
 }

@@ -18,12 +18,19 @@
 // one does: the arm brakes, the next call fails with controller_error and the code shows in
 // RobotState::robot_error; reset() -> configure() -> activate() recovers (the pose is kept).
 //
+// Engines: Kinematic (the default) reports the limited trajectory itself. Mujoco feeds that
+// trajectory to the position actuators of a MuJoCo model of the arm (mjcf_builder.hpp) and
+// reports the joints mj_step produces, so the measurement lags the target like a real servo
+// loop (host builds only; elsewhere configure fails with a clear message). Hand joints are
+// reported from the trajectory in both.
+//
 // RobotState::robot_state: 0 standing (inactive), 1 following commands, 2 error.
 // Per-cycle calls (send, poll, safe_stop) are allocation-free and bounded.
 
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -37,6 +44,10 @@ namespace ace::sim {
 
 using ArmModel = kinematics::Model<static_cast<int>(robot::kMaxArmJoints)>;
 
+class MujocoWorld;
+
+enum class SimEngine : std::uint8_t { Kinematic, Mujoco };
+
 struct SimConfig {
   std::string model_path;       // ace-model/1 file, e.g. robots/franka_panda/panda.yaml
   std::string tip;              // chain tip (empty: the file's first tip)
@@ -47,14 +58,15 @@ struct SimConfig {
   double max_acceleration = 20.0;  // [rad/s^2] every arm joint (model files carry none)
   std::vector<double> initial;     // start pose [rad] (empty: 0 clamped into the limits)
   double initial_hand = 1.0;       // start opening of every hand joint
-  Nanos step = kNanosPerMilli;     // integration step
-  Clock* clock = nullptr;          // null: CLOCK_MONOTONIC
+  Nanos step = kNanosPerMilli;     // integration step (also MuJoCo's timestep)
+  SimEngine engine = SimEngine::Kinematic;
+  Clock* clock = nullptr;  // null: CLOCK_MONOTONIC
 };
 
 class SimBackend final : public robot::RobotBackend {
  public:
-  explicit SimBackend(SimConfig config) : config_(std::move(config)) {}
-  ~SimBackend() override { finalize(); }
+  explicit SimBackend(SimConfig config);
+  ~SimBackend() override;
 
   // Any state after a successful configure (the model stays loaded through reset).
   const ArmModel& model() const noexcept { return model_; }
@@ -83,6 +95,8 @@ class SimBackend final : public robot::RobotBackend {
   Clock& clock() noexcept { return config_.clock != nullptr ? *config_.clock : monotonic_; }
   void advance_to_now() noexcept;
   Status load_model();
+  // The measured joints, arm then hand, into measured_.
+  void measure() noexcept;
 
   SimConfig config_;
   MonotonicClock monotonic_;
@@ -92,11 +106,13 @@ class SimBackend final : public robot::RobotBackend {
   std::size_t joints_ = 0;  // arm + hand
   std::array<robot::JointLimits, robot::kMaxChainJoints> limits_{};
   JointTracker tracker_;
-  bool pose_valid_ = false;  // the tracker holds a pose worth keeping across reset
+  std::unique_ptr<MujocoWorld> world_;  // engine Mujoco only
+  bool pose_valid_ = false;             // the tracker holds a pose worth keeping across reset
   Nanos sim_time_ = 0;
   std::uint64_t sequence_ = 0;
   std::int32_t error_code_ = 0;
   std::array<double, robot::kMaxChainJoints> flat_{};
+  std::array<double, robot::kMaxChainJoints> measured_{};
 };
 
 }  // namespace ace::sim

@@ -1,6 +1,7 @@
 // Bench `backend_sim`: the simulated Franka Panda + gripper (exact kinematics, 1 ms integration
 // steps) at the Franka's 1 kHz: per-cycle cost of send + poll, achieved rate, period jitter.
-// Also the cost of one offscreen 640x480 frame (MuJoCo + EGL), which is not a per-cycle cost.
+// Then the same with the MuJoCo engine (`backend_sim_mujoco`), and the cost of one offscreen
+// 640x480 frame (MuJoCo + EGL), which is not a per-cycle cost.
 
 #include <cmath>
 #include <cstdio>
@@ -51,6 +52,27 @@ int main() {
     return 1;
   }
   (void)arm.safe_stop();
+
+  // The same loop with the MuJoCo engine: one mj_step per millisecond inside poll.
+  sim::SimConfig physics_config = config;
+  physics_config.engine = sim::SimEngine::Mujoco;
+  sim::SimBackend physics(physics_config);
+  if (Status s = physics.configure(); !s) {
+    std::fprintf(stderr, "bench_backend_sim: no MuJoCo numbers: %s\n", s.message().c_str());
+  } else if (physics.activate()) {
+    (void)physics.poll(state);
+    const bool physics_ok = bench::run_backend_loop(
+        "backend_sim_mujoco", 1000.0,
+        [&](int k) {
+          c.stamp = monotonic_now();
+          c.arm[0] = q0 + 0.3 * std::sin(0.002 * k);
+          return physics.send(c) == robot::RobotError::None &&
+                 physics.poll(state) == robot::RobotError::None;
+        },
+        [](double) {});
+    if (!physics_ok) return 1;
+    (void)physics.safe_stop();
+  }
 
   sim::SimRenderer renderer;
   if (Status s = renderer.open(config.model_path, 1); !s) {

@@ -281,3 +281,38 @@ TEST(SimBackend, SendAndPollDoNotAllocate) {
   (void)sim->safe_stop();
   CHECK_EQUAL(0u, scope.allocations());
 }
+
+TEST_GROUP(SimBackendMujoco) {
+  ManualClock clock{1'000 * kNanosPerSecond};
+};
+
+TEST(SimBackendMujoco, MeasuredJointsFollowTheTrajectoryThroughPhysics) {
+  SimConfig c = test::franka_config(clock);
+  c.engine = SimEngine::Mujoco;
+  SimBackend physics(c);
+  c.engine = SimEngine::Kinematic;
+  SimBackend exact(c);
+  const Status s = physics.configure();
+  CHECK_TEXT(s.is_ok(), s.message().c_str());
+  CHECK_TRUE(exact.configure().is_ok());
+  CHECK_TRUE(physics.activate().is_ok());
+  CHECK_TRUE(exact.activate().is_ok());
+  RobotState p;
+  RobotState e;
+  CHECK_EQUAL(static_cast<int>(RobotError::None), static_cast<int>(physics.poll(p)));
+  DOUBLES_EQUAL(-1.5, p.arm[3], 1e-9);  // placed at the initial pose
+  RobotCommand cmd = command_from(p);
+  cmd.arm[0] = 0.5;
+  CHECK_EQUAL(static_cast<int>(RobotError::None), static_cast<int>(physics.send(cmd)));
+  CHECK_EQUAL(static_cast<int>(RobotError::None), static_cast<int>(exact.send(cmd)));
+  clock.advance(150 * kNanosPerMilli);  // mid-move
+  CHECK_EQUAL(static_cast<int>(RobotError::None), static_cast<int>(physics.poll(p)));
+  CHECK_EQUAL(static_cast<int>(RobotError::None), static_cast<int>(exact.poll(e)));
+  CHECK(e.arm[0] > 0.05);
+  CHECK(std::fabs(p.arm[0] - e.arm[0]) > 1e-4);  // the servo lags its reference
+  CHECK(std::fabs(p.arm[0] - e.arm[0]) < 0.1);
+  clock.advance(2 * kNanosPerSecond);
+  CHECK_EQUAL(static_cast<int>(RobotError::None), static_cast<int>(physics.poll(p)));
+  DOUBLES_EQUAL(0.5, p.arm[0], 0.01);
+  DOUBLES_EQUAL(-1.5, p.arm[3], 0.01);
+}
