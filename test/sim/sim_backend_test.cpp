@@ -282,6 +282,7 @@ TEST(SimBackend, SendAndPollDoNotAllocate) {
   CHECK_EQUAL(0u, scope.allocations());
 }
 
+#ifdef ACE_HAVE_MUJOCO
 TEST_GROUP(SimBackendMujoco) {
   ManualClock clock{1'000 * kNanosPerSecond};
 };
@@ -316,3 +317,4 @@ TEST(SimBackendMujoco, MeasuredJointsFollowTheTrajectoryThroughPhysics) {
   DOUBLES_EQUAL(0.5, p.arm[0], 0.01);
   DOUBLES_EQUAL(-1.5, p.arm[3], 0.01);
 }
+#endif

@@ -19,6 +19,8 @@
 using namespace ace;
 using namespace ace::sim;
 
+#ifdef ACE_HAVE_MUJOCO
+
 // Under the sanitizers: Mesa's GL driver and LLVM (uninstrumented) keep process-wide
 // allocations and run their own rasteriser threads; neither is this code's to report.
 extern "C" const char* __lsan_default_suppressions() {
@@ -191,3 +193,18 @@ TEST(SimRenderer, BadInputIsAClearError) {
   CHECK_FALSE(s.is_ok());
   STRCMP_CONTAINS("cannot create", s.message().c_str());
 }
+
+#else  // a build without MuJoCo (the ARM64 cross build): the API says so clearly
+
+TEST_GROUP(SimRendererUnavailable){};
+
+TEST(SimRendererUnavailable, OpenAndLoadFailWithAClearMessage) {
+  SimRenderer r;
+  const Status s = r.open(test::project_root() + "/robots/franka_panda/panda.yaml", 1);
+  CHECK_FALSE(s.is_ok());
+  STRCMP_CONTAINS("no MuJoCo", s.message().c_str());
+  MujocoWorld world;
+  CHECK_FALSE(world.load(kinematics::Chain{}).is_ok());
+}
+
+#endif
