@@ -23,14 +23,19 @@ std::span<const SimPreset> sim_presets() noexcept {
   return kPresets;
 }
 
-Status sim_preset_config(std::string_view name, SimConfig& out, std::string_view project_root) {
+const SimPreset* find_sim_preset(std::string_view name) noexcept {
   for (const SimPreset& p : kPresets) {
-    if (name == p.name) {
-      out.model_path = std::string(project_root) + "/" + p.model_path;
-      out.hand_count = p.hand_count;
-      out.max_acceleration = p.max_acceleration;
-      return Status::ok();
-    }
+    if (name == p.name) return &p;
+  }
+  return nullptr;
+}
+
+Status sim_preset_config(std::string_view name, SimConfig& out, std::string_view project_root) {
+  if (const SimPreset* p = find_sim_preset(name); p != nullptr) {
+    out.model_path = std::string(project_root) + "/" + p->model_path;
+    out.hand_count = p->hand_count;
+    out.max_acceleration = p->max_acceleration;
+    return Status::ok();
   }
   std::string known;
   for (const SimPreset& p : kPresets) known += std::string(known.empty() ? "" : ", ") + p.name;

@@ -28,6 +28,8 @@ struct SimPreset {
 };
 
 std::span<const SimPreset> sim_presets() noexcept;
+// nullptr for an unknown name.
+const SimPreset* find_sim_preset(std::string_view name) noexcept;
 
 // Fills `out` (model path, hand count, acceleration limit) for a preset; an unknown name lists the
 // known ones.

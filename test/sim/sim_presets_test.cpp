@@ -50,6 +50,13 @@ TEST(SimPresets, FrankaAndGr1HaveGrippers) {
   CHECK_EQUAL(6, c.hand_count);
 }
 
+TEST(SimPresets, FindGivesTheRenderSettings) {
+  const SimPreset* gr1 = find_sim_preset("gr1_left");
+  CHECK(gr1 != nullptr);
+  DOUBLES_EQUAL(-1.0, gr1->floor_z, 0.0);
+  CHECK(find_sim_preset("atlas") == nullptr);
+}
+
 TEST(SimPresets, AnUnknownNameListsTheKnownOnes) {
   SimConfig c;
   const Status s = sim_preset_config("atlas", c);
