@@ -360,6 +360,31 @@ TEST(H1Backend, ClearingHandErrorsNeedsAnInactiveBackend) {
   CHECK_FALSE(arm->clear_hand_errors().is_ok());
 }
 
+TEST(H1Backend, TheHandsPortGoingAwayIsANamedErrorAndTheArmIsDamped) {
+  make();
+  configure_and_activate();
+  const robot::RobotCommand c = hold_command();
+  for (int k = 0; k < 30; ++k) CHECK_EQUAL(RobotError::None, cycle(c));
+  // The adapter is unplugged: the far end of the line closes.
+  ::close(world->watch_fd);
+  world->watch_fd = -1;
+  world->hand.reset();
+  world->pty.close();
+  RobotError e = RobotError::None;
+  for (int k = 0; k < 400 && e == RobotError::None; ++k) {
+    e = arm->send(c);
+    if (e == RobotError::None) {
+      world->advance(kNanosPerMilli);
+      e = arm->poll(state);
+    }
+  }
+  CHECK_EQUAL(RobotError::SocketError, e);
+  CHECK(arm->fault() == H1Fault::HandPortLost);
+  STRCMP_EQUAL("hand_port_lost", h1_fault_name(arm->fault()));
+  world->tick();
+  DOUBLES_EQUAL(0.0, world->motors->motor(0).last_command.kp, 1e-9);
+}
+
 TEST(H1Backend, SilentHandFailsConfigure) {
   make();
   world->hand->silent = true;
