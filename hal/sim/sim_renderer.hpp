@@ -9,7 +9,8 @@
 //   r.render(state, frame);            // state.arm: the model's joints; state.hand: 0..1
 //   write_png("frame_0000.png", frame);
 //
-// open() takes a few hundred ms (GL context); render() about 25 ms at 640x480 on llvmpipe. Not
+// open() takes a few hundred ms (GL context); render() 25-30 ms at 640x480 on an idle llvmpipe
+// host, about 240 ms on the loaded 2-core build machine (bench backend_sim). Not
 // for a real-time loop: render from a lower-rate thread or offline. One renderer per thread
 // (it owns a GL context). Host builds only; elsewhere open() fails with a clear message.
 
