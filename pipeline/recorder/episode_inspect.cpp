@@ -65,6 +65,10 @@ std::string element_name(hid_t type) {
   if (cls == H5T_INTEGER)
     return (H5Tget_sign(type) == H5T_SGN_NONE ? "uint" : "int") + std::to_string(bits);
   if (cls == H5T_STRING) return "string";
+  if (cls == H5T_VLEN) {
+    H5Id base(H5Tget_super(type));
+    return base.valid() ? "vlen " + element_name(base.get()) : "vlen";
+  }
   return "other";
 }
 
@@ -160,6 +164,7 @@ void check_stream(hid_t file, const std::string& name, EpisodeReport& r) {
 
   if (name == "control") {
     check_member(file, {"/observations/qpos", 2, 0, H5T_FLOAT}, s.rows, true, r);
+    check_member(file, {"/observations/qvel", 2, 0, H5T_FLOAT}, s.rows, true, r);
     check_member(file, {"/action", 2, 0, H5T_FLOAT}, s.rows, true, r);
     check_member(file, {"/ace/mode", 1, 0, H5T_INTEGER}, s.rows, false, r);
     check_member(file, {"/ace/faults", 1, 0, H5T_INTEGER}, s.rows, false, r);
@@ -170,8 +175,19 @@ void check_stream(hid_t file, const std::string& name, EpisodeReport& r) {
     check_member(file, {"/ace/hand_keypoints", 3, 3, H5T_FLOAT}, s.rows, true, r);
   } else {
     const std::string image = "/observations/images/" + name;
-    check_member(file, {image.c_str(), 4, 3, H5T_INTEGER}, s.rows, true, r);
+    // Raw frames are T x H x W x 3 uint8; JPEG frames one variable-length uint8 row each.
+    const bool jpeg = read_int_attribute(file, "compress").value_or(0) == 1;
+    if (jpeg)
+      check_member(file, {image.c_str(), 1, 0, H5T_VLEN}, s.rows, true, r);
+    else
+      check_member(file, {image.c_str(), 4, 3, H5T_INTEGER}, s.rows, true, r);
   }
+}
+
+herr_t collect_attribute(hid_t, const char* name, const H5A_info_t*, void* out) {
+  auto& names = *static_cast<std::vector<std::string>*>(out);
+  if (names.size() < 256) names.emplace_back(name);
+  return 0;
 }
 
 herr_t collect_name(hid_t, const char* name, const H5L_info_t*, void* out) {
@@ -199,15 +215,20 @@ Status inspect_episode(const std::string& path, EpisodeReport& r) {
                          "); the file is truncated or damaged");
   const hid_t f = file.get();
 
-  static const char* const kText[] = {
-      "format", "format_version",   "platform",   "config_hash", "calibration", "operator",
-      "task",   "software_version", "start_time", "outcome",     "complete"};
-  for (const char* name : kText) {
-    if (auto v = read_attribute_text(f, name)) {
-      r.attributes.emplace_back(name, *v);
-    } else if (std::strcmp(name, "complete") != 0) {
+  static const char* const kRequired[] = {
+      "format",   "format_version", "platform",         "config_hash", "calibration",
+      "operator", "task",           "software_version", "start_time",  "outcome"};
+  for (const char* name : kRequired) {
+    if (!read_attribute_text(f, name))
       r.errors.push_back(std::string("attribute '") + name + "' is missing");
-    }
+  }
+  std::vector<std::string> names;
+  hsize_t attr_index = 0;
+  H5Aiterate2(f, H5_INDEX_CRT_ORDER, H5_ITER_NATIVE, &attr_index, collect_attribute, &names);
+  if (names.empty())  // files without creation order tracking
+    H5Aiterate2(f, H5_INDEX_NAME, H5_ITER_NATIVE, &attr_index, collect_attribute, &names);
+  for (const auto& name : names) {
+    if (auto v = read_attribute_text(f, name.c_str())) r.attributes.emplace_back(name, *v);
   }
   r.complete = read_int_attribute(f, "complete").value_or(0) == 1;
   if (!r.complete)
