@@ -19,6 +19,18 @@
 using namespace ace;
 using namespace ace::sim;
 
+#ifdef ACE_HAVE_MUJOCO
+
+// Under the sanitizers: Mesa's GL driver and LLVM (uninstrumented) keep process-wide
+// allocations and run their own rasteriser threads; neither is this code's to report.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:swrast_dri.so\nleak:libLLVM\nleak:libEGL_mesa\nleak:libglapi\n";
+}
+extern "C" const char* __tsan_default_suppressions() {
+  return "called_from_lib:swrast_dri.so\ncalled_from_lib:libLLVM-15.so.1\n"
+         "called_from_lib:libEGL_mesa.so.0\ncalled_from_lib:libglapi.so.0\n";
+}
+
 namespace {
 
 kinematics::Chain chain_of(const std::string& relative) {
@@ -181,3 +193,18 @@ TEST(SimRenderer, BadInputIsAClearError) {
   CHECK_FALSE(s.is_ok());
   STRCMP_CONTAINS("cannot create", s.message().c_str());
 }
+
+#else  // a build without MuJoCo (the ARM64 cross build): the API says so clearly
+
+TEST_GROUP(SimRendererUnavailable){};
+
+TEST(SimRendererUnavailable, OpenAndLoadFailWithAClearMessage) {
+  SimRenderer r;
+  const Status s = r.open(test::project_root() + "/robots/franka_panda/panda.yaml", 1);
+  CHECK_FALSE(s.is_ok());
+  STRCMP_CONTAINS("no MuJoCo", s.message().c_str());
+  MujocoWorld world;
+  CHECK_FALSE(world.load(kinematics::Chain{}).is_ok());
+}
+
+#endif
