@@ -11,6 +11,7 @@ namespace {
 constexpr ace::cmd::Command kCommands[] = {
     {"run", "run the pipeline executive on the built-in demo rig", ace::cmd::run},
     {"calib", "calibrate the exoskeleton (ace calib exo)", ace::cmd::calib},
+    {"eval", "target-reaching evaluation, ACE vs joint matching (ace eval reach)", ace::cmd::eval},
     {"emu", "emulate a device: servo bus, robots, hand (ace emu --help)", ace::cmd::emu},
 };
 
