@@ -5,6 +5,11 @@
 #include <numbers>
 
 namespace ace::eval {
+namespace {
+
+constexpr double kMaxReach_m = 0.35;  // longest single hand movement planned
+
+}  // namespace
 
 void ArmOperator::reset(const OperatorProfile& profile, std::uint64_t stream,
                         const Eigen::Vector3d& hand) {
@@ -80,6 +85,15 @@ void ArmOperator::plan(double t_s, const HandToFlange& model) {
   Eigen::Vector3d dh = gtg.ldlt().solve(g.transpose() * seen_error);
   const double gain_error = std::max(0.5, 1.0 + p_.gain_error_sd * rng_.normal());
   dh *= p_.undershoot / gain_error;
+  // The operator imagines the move before making it: where the linear estimate would overshoot
+  // into a worse place (a strongly curved mapping, or the arm's reach), the move is shortened.
+  if (dh.norm() > kMaxReach_m) dh *= kMaxReach_m / dh.norm();
+  const Eigen::Vector3d seen_now = target_ - seen_error;
+  for (int halving = 0; halving < 4; ++halving) {
+    const Eigen::Vector3d predicted = model(from + dh) - model(from) + seen_now;
+    if ((target_ - predicted).norm() < seen_error.norm()) break;
+    dh *= 0.5;
+  }
   const double amplitude = dh.norm();
   const double sd = std::hypot(p_.motor_noise_m, p_.sdn_fraction * amplitude);
   Eigen::Vector3d to = from + dh;
