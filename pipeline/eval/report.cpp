@@ -25,6 +25,10 @@ std::string num(double v, const char* format = "%.4g") {
   return buf;
 }
 
+std::string percent(double fraction) {
+  return std::isfinite(fraction) ? num(100.0 * fraction, "%.1f") + "%" : "-";
+}
+
 Status open_out(const std::string& path, std::ofstream& f) {
   f.open(path, std::ios::out | std::ios::trunc);
   if (!f) return Status::error("cannot write " + path + ": " + std::strerror(errno));
@@ -113,8 +117,8 @@ std::string summary_table(std::span<const PooledRow> rows, bool with_paper) {
                      const std::string& trials) {
     out += "| " + std::string(r.game->workspace) + " | " + r.game->target + " | " + method + " | " +
            num(s.reach_time_s, "%.2f") + " | " + num(s.reach_vel_mps, "%.3f") + " | " +
-           num(s.ee_vel_mps, "%.3f") + " | " + num(100.0 * s.effective_ratio, "%.1f") + "% | " +
-           num(100.0 * s.success_rate, "%.1f") + "% | " + trials + " |\n";
+           num(s.ee_vel_mps, "%.3f") + " | " + percent(s.effective_ratio) + " | " +
+           percent(s.success_rate) + " | " + trials + " |\n";
   };
   for (const PooledRow& r : rows) {
     line(r, r.summary, method_label(r.method),
