@@ -13,6 +13,7 @@ constexpr ace::cmd::Command kCommands[] = {
     {"calib", "calibrate the exoskeleton (ace calib exo)", ace::cmd::calib},
     {"hand", "track a hand through a video (ace hand --video PATH)", ace::cmd::hand},
     {"camera", "find cameras, show their modes, grab frames (ace camera --help)", ace::cmd::camera},
+    {"eval", "target-reaching evaluation, ACE vs joint matching (ace eval reach)", ace::cmd::eval},
     {"emu", "emulate a device: servo bus, robots, hand (ace emu --help)", ace::cmd::emu},
     {"episode", "summarize or check a recorded episode file", ace::cmd::episode},
     {"replay", "stream a recorded episode's actions to a robot", ace::cmd::replay},
