@@ -12,5 +12,6 @@ struct Command {
 int run(int argc, char** argv, int first);
 int emu(int argc, char** argv, int first);
 int calib(int argc, char** argv, int first);
+int robot(int argc, char** argv, int first);
 
 }  // namespace ace::cmd

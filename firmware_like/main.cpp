@@ -11,6 +11,7 @@ namespace {
 constexpr ace::cmd::Command kCommands[] = {
     {"run", "run the pipeline executive on the built-in demo rig", ace::cmd::run},
     {"calib", "calibrate the exoskeleton (ace calib exo)", ace::cmd::calib},
+    {"robot", "robot models: import a URDF chain, show a model (ace robot --help)", ace::cmd::robot},
     {"emu", "emulate a device: servo bus, robots, hand (ace emu --help)", ace::cmd::emu},
 };
 

@@ -51,8 +51,8 @@ Status export_chain_yaml(const kinematics::ModelSpec& spec, const ExportOptions&
     auto it = joint_of_child.find(link);
     if (it == joint_of_child.end()) {
       if (options.base.empty()) break;  // reached the root
-      return Status::error("base link '" + options.base + "' is not on the path from the root to '" +
-                           options.tip + "'");
+      return Status::error("base link '" + options.base +
+                           "' is not on the path from the root to '" + options.tip + "'");
     }
     path.push_back(it->second);
     link = it->second->parent;

@@ -11,10 +11,10 @@
 namespace ace::ik {
 
 struct ExportOptions {
-  std::string base;         // base link; empty: the tree's root link
-  std::string tip;          // tip link (required)
-  std::string name;         // model name; empty: the spec's name
-  std::string header;       // comment lines put at the top (each prefixed with "# ")
+  std::string base;    // base link; empty: the tree's root link
+  std::string tip;     // tip link (required)
+  std::string name;    // model name; empty: the spec's name
+  std::string header;  // comment lines put at the top (each prefixed with "# ")
 };
 
 // The joints on the path from options.base to options.tip, in order, and one tip named after
