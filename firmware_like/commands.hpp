@@ -17,5 +17,6 @@ int episode(int argc, char** argv, int first);
 int replay(int argc, char** argv, int first);
 int hand(int argc, char** argv, int first);
 int eval(int argc, char** argv, int first);
+int robot(int argc, char** argv, int first);
 
 }  // namespace ace::cmd

@@ -14,6 +14,7 @@ constexpr ace::cmd::Command kCommands[] = {
     {"hand", "track a hand through a video (ace hand --video PATH)", ace::cmd::hand},
     {"camera", "find cameras, show their modes, grab frames (ace camera --help)", ace::cmd::camera},
     {"eval", "target-reaching evaluation, ACE vs joint matching (ace eval reach)", ace::cmd::eval},
+    {"robot", "robot models: import a URDF chain, show a model (ace robot --help)", ace::cmd::robot},
     {"emu", "emulate a device: servo bus, robots, hand (ace emu --help)", ace::cmd::emu},
     {"episode", "summarize or check a recorded episode file", ace::cmd::episode},
     {"replay", "stream a recorded episode's actions to a robot", ace::cmd::replay},
