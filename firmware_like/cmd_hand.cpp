@@ -14,6 +14,12 @@
 #include "pipeline/hand/keypoint_file.hpp"
 #include "pipeline/hand/video_frames.hpp"
 
+#if __has_include(<opencv2/videoio.hpp>)
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+#define ACE_HAND_CAN_ANNOTATE 1
+#endif
+
 namespace ace::cmd {
 namespace {
 
@@ -26,7 +32,65 @@ constexpr cli::Option kOptions[] = {
     {"frames", "N", "stop after N frames (0: the whole video)", "0"},
     {"threads", "N", "inference threads", "1"},
     {"mirrored", nullptr, "the video is mirrored (selfie view)"},
+    {"annotated", "FILE", "write the video with the skeleton and the ROI drawn (MP4)"},
 };
+
+#ifdef ACE_HAND_CAN_ANNOTATE
+// MediaPipe's hand skeleton: thumb, the four fingers, and the palm's outline.
+constexpr int kBones[][2] = {{0, 1},   {1, 2},   {2, 3},   {3, 4},   {0, 5},   {5, 6},   {6, 7},
+                             {7, 8},   {5, 9},   {9, 10},  {10, 11}, {11, 12}, {9, 13},  {13, 14},
+                             {14, 15}, {15, 16}, {13, 17}, {0, 17},  {17, 18}, {18, 19}, {19, 20}};
+
+class Annotator {
+ public:
+  Status open(const std::string& path, int width, int height) {
+    if (!writer_.open(path, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 30.0,
+                      cv::Size(width, height))) {
+      return Status::error("cannot write the annotated video " + path);
+    }
+    return Status::ok();
+  }
+  void write(const hand::RgbImageView& rgb, const hand::HandResult& r) {
+    const cv::Mat in(rgb.height, rgb.width, CV_8UC3, const_cast<std::uint8_t*>(rgb.data),
+                     rgb.stride);
+    cv::cvtColor(in, bgr_, cv::COLOR_RGB2BGR);
+    if (r.hand_present) {
+      float x[4], y[4];
+      const float corners[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+      for (int i = 0; i < 4; ++i) r.roi.to_image(corners[i][0], corners[i][1], x[i], y[i]);
+      for (int i = 0; i < 4; ++i) {
+        cv::line(bgr_, {static_cast<int>(x[i]), static_cast<int>(y[i])},
+                 {static_cast<int>(x[(i + 1) % 4]), static_cast<int>(y[(i + 1) % 4])},
+                 cv::Scalar(255, 160, 0), 2, cv::LINE_AA);
+      }
+      for (const auto& b : kBones) {
+        const hand::Point3& p = r.image[static_cast<std::size_t>(b[0])];
+        const hand::Point3& q = r.image[static_cast<std::size_t>(b[1])];
+        cv::line(bgr_, cv::Point2f(p.x, p.y), cv::Point2f(q.x, q.y), cv::Scalar(0, 220, 0), 2,
+                 cv::LINE_AA);
+      }
+      for (const hand::Point3& p : r.image) {
+        cv::circle(bgr_, cv::Point2f(p.x, p.y), 4, cv::Scalar(0, 0, 255), cv::FILLED, cv::LINE_AA);
+      }
+    }
+    cv::putText(bgr_, r.hand_present ? (r.ran_detection ? "detect" : "track") : "no hand", {20, 40},
+                cv::FONT_HERSHEY_SIMPLEX, 1.0, cv::Scalar(255, 255, 255), 2);
+    writer_.write(bgr_);
+  }
+
+ private:
+  cv::VideoWriter writer_;
+  cv::Mat bgr_;
+};
+#else
+class Annotator {
+ public:
+  Status open(const std::string&, int, int) {
+    return Status::error("--annotated needs OpenCV videoio, which this build lacks");
+  }
+  void write(const hand::RgbImageView&, const hand::HandResult&) {}
+};
+#endif
 
 int fail(const Status& s) {
   std::fprintf(stderr, "ace hand: %s\n", s.message().c_str());
@@ -83,7 +147,7 @@ int hand(int argc, char** argv, int first) {
           model == "full" ? hand::ModelVariant::kFull : hand::ModelVariant::kLite,
           side == "right" ? hand::HandSide::kRight : hand::HandSide::kLeft, options);
       !s) {
-    return fail(std::move(s).context("(run scripts/fetch-models if the models are missing)"));
+    return fail(Status::error(s.message() + " (scripts/fetch-models installs the models)"));
   }
   hand::VideoFrames video;
   if (Status s = video.open(args.get("video")); !s) return fail(s);
@@ -94,6 +158,10 @@ int hand(int argc, char** argv, int first) {
     if (!out) return fail(Status::error("cannot write " + args.get("out")));
     out << hand::keypoint_file_header();
   }
+
+  Annotator annotator;
+  const bool annotate = args.has("annotated");
+  bool annotator_open = false;
 
   // Videos carry no capture clock here: frames are stamped at a nominal 30 fps.
   constexpr double kFramePeriod = 1.0 / 30.0;
@@ -117,6 +185,17 @@ int hand(int argc, char** argv, int first) {
     if (was_present && !result.hand_present) ++lost;
     was_present = result.hand_present;
     if (out.is_open()) out << hand::format_keypoint_record(hand::record_from(result, frames, t_s));
+    if (annotate) {
+      if (!annotator_open) {
+        if (Status s =
+                annotator.open(args.get("annotated"), video.frame().width, video.frame().height);
+            !s) {
+          return fail(s);
+        }
+        annotator_open = true;
+      }
+      annotator.write(video.frame(), result);
+    }
     ++frames;
   }
   const double wall_s = static_cast<double>(monotonic_now() - start) / 1e9;
@@ -136,9 +215,8 @@ int hand(int argc, char** argv, int first) {
   print_times("detection frames", detection_ms);
   print_times("tracking frames", tracking_ms);
   std::printf("  throughput             %.1f frames/s (decoding included)\n", frames / wall_s);
-  if (out.is_open() || args.has("out")) {
-    std::printf("  keypoints              %s\n", args.get("out").c_str());
-  }
+  if (args.has("out")) std::printf("  keypoints              %s\n", args.get("out").c_str());
+  if (annotate) std::printf("  annotated video        %s\n", args.get("annotated").c_str());
   return 0;
 }
 

@@ -9,6 +9,7 @@
 // ACE_BENCH_QUICK=1 uses the first 60 frames. Needs scripts/fetch-models and the shared video
 // (ACE_SHARED_DIR, default ../shared).
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -103,6 +104,14 @@ int main() {
   if (!play(video, ModelVariant::kFull, 1, max_frames, 10, forced)) return 1;
   std::printf("(info) %d frames, hand in %d; %zu forced detections\n", plain.frames,
               plain.with_hand, forced.detection_ms.size());
+  if (plain.tracking_ms.empty() || forced.detection_ms.empty()) {
+    std::fprintf(stderr, "bench_hand_pipeline: the tracker never found the hand\n");
+    return 1;
+  }
+  // The minimum shows the undisturbed cost when other processes share the cores.
+  std::printf("(info) minimum: tracking frame %.2f ms, detection frame %.2f ms\n",
+              *std::min_element(plain.tracking_ms.begin(), plain.tracking_ms.end()),
+              *std::min_element(forced.detection_ms.begin(), forced.detection_ms.end()));
   ace::bench::emit("hand_pipeline", "tracking_frame_ms", ace::bench::median(plain.tracking_ms),
                    "ms");
   ace::bench::emit("hand_pipeline", "detection_frame_ms", ace::bench::median(forced.detection_ms),
