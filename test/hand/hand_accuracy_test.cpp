@@ -1,0 +1,93 @@
+// Accuracy against the real MediaPipe Hands: every frame of the reference video through the
+// tracker (video mode, full models, ACE's settings) compared with the landmarks that
+// MediaPipe JS computed in Chromium (scripts/mediapipe-oracle), stored as
+// test/fixtures/hand/human_hand_video_full.csv. Goals from the hand-tracking issue: mean image
+// error <= 2 px at 1280x720, mean world error <= 5 mm, the same hand/no-hand decision on
+// >= 98% of frames.
+
+#include <string>
+#include <vector>
+
+#include "pipeline/hand/landmark_accuracy.hpp"
+#include "pipeline/hand/video_frames.hpp"
+#include "test/hand/test_data.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using namespace ace::hand;
+using ace::hand::test::skip_because;
+
+namespace {
+
+constexpr const char* kFixture = "test/fixtures/hand/human_hand_video_full.csv";
+
+}  // namespace
+
+TEST_GROUP(LandmarkAccuracy){};
+
+TEST(LandmarkAccuracy, MetricsOfConstructedFrames) {
+  ReferenceFrame ref;
+  ref.hand = true;
+  HandResult mine;
+  mine.hand_present = true;
+  for (int i = 0; i < kHandLandmarks; ++i) {
+    ref.image[i] = {0.5f, 0.25f, 0};
+    ref.world[i] = {0.01f, 0.02f, 0.03f};
+    mine.image[i] = {640 + 3, 180 + 4, 0};   // 5 px off at 1280 x 720
+    mine.world[i] = {0.01f, 0.022f, 0.03f};  // 2 mm off
+  }
+  LandmarkAccuracy acc;
+  acc.add(mine, ref, 1280, 720);
+  ReferenceFrame none;
+  acc.add(mine, none, 1280, 720);  // disagreement, not compared
+  HandResult nothing;
+  acc.add(nothing, none, 1280, 720);  // agreement
+  LONGS_EQUAL(3, acc.frames);
+  LONGS_EQUAL(1, acc.compared);
+  DOUBLES_EQUAL(5.0, acc.mean_px(), 1e-3);
+  DOUBLES_EQUAL(2.0, acc.mean_world_mm(), 1e-3);
+  DOUBLES_EQUAL(2.0 / 3.0, acc.presence_agreement(), 1e-9);
+  DOUBLES_EQUAL(5.0, acc.worst_px, 1e-3);
+}
+
+TEST(LandmarkAccuracy, MatchesMediapipeOnEveryFrameOfTheReferenceVideo) {
+  const char* test = "MatchesMediapipeOnEveryFrameOfTheReferenceVideo";
+  if (!ace::hand::test::inference_available(test)) return;
+  if (ace::hand::test::model_path("palm_detection_full.tflite").empty()) {
+    skip_because(test, "models absent: run scripts/fetch-models");
+    return;
+  }
+  std::string why;
+  const std::string video_path = ace::hand::test::reference_video(why);
+  if (video_path.empty()) {
+    skip_because(test, why);
+    return;
+  }
+  std::vector<ReferenceFrame> reference;
+  const ace::Status rs = load_reference_landmarks(kFixture, reference);
+  CHECK_TEXT(rs.is_ok(), rs.message().c_str());
+  LONGS_EQUAL(621, reference.size());
+
+  const char* dir = std::getenv("ACE_MODEL_DIR");
+  HandTracker tracker;
+  const ace::Status s = tracker.configure(dir != nullptr && *dir != '\0' ? dir : "build/models",
+                                          ModelVariant::kFull, HandSide::kRight);
+  CHECK_TEXT(s.is_ok(), s.message().c_str());
+  VideoFrames video;
+  CHECK(video.open(video_path).is_ok());
+  LandmarkAccuracy acc;
+  HandResult result;
+  for (const ReferenceFrame& ref : reference) {
+    CHECK(video.next());
+    CHECK(tracker.process(video.frame(), ref.frame, result));
+    acc.add(result, ref, video.frame().width, video.frame().height);
+  }
+  LONGS_EQUAL(621, acc.frames);
+  const std::string summary = std::to_string(acc.mean_px()) + " px, " +
+                              std::to_string(acc.mean_world_mm()) + " mm, presence " +
+                              std::to_string(acc.presence_agreement());
+  UT_PRINT(summary.c_str());
+  CHECK_TEXT(acc.mean_px() <= 2.0, summary.c_str());
+  CHECK_TEXT(acc.mean_world_mm() <= 5.0, summary.c_str());
+  CHECK_TEXT(acc.presence_agreement() >= 0.98, summary.c_str());
+}
