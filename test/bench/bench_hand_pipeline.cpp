@@ -5,7 +5,7 @@
 //                       (forced with reset() on every 10th frame)
 //   video_fps           frames per second of tracker time over the whole video (decoding by
 //                       ffmpeg excluded; it runs in another process)
-//   tracking_frame_2t_ms, tracking_frame_lite_ms for information on the same frames.
+//   tracking_frame_2t_ms, tracking_frame_lite_ms for information (first 120 frames).
 // ACE_BENCH_QUICK=1 uses the first 60 frames. Needs scripts/fetch-models and the shared video
 // (ACE_SHARED_DIR, default ../shared).
 
@@ -102,8 +102,9 @@ int main() {
   if (!play(video, ModelVariant::kFull, 1, max_frames, 0, plain)) return 1;
   Run forced;
   if (!play(video, ModelVariant::kFull, 1, max_frames, 10, forced)) return 1;
-  std::printf("(info) %d frames, hand in %d; %zu forced detections\n", plain.frames,
-              plain.with_hand, forced.detection_ms.size());
+  std::printf("(info) %d frames, hand in %d; %zu forced detections, hand in %d of the %d frames\n",
+              plain.frames, plain.with_hand, forced.detection_ms.size(), forced.with_hand,
+              forced.frames);
   if (plain.tracking_ms.empty() || forced.detection_ms.empty()) {
     std::fprintf(stderr, "bench_hand_pipeline: the tracker never found the hand\n");
     return 1;
@@ -118,12 +119,15 @@ int main() {
                    "ms");
   ace::bench::emit("hand_pipeline", "video_fps", 1000.0 * plain.frames / plain.total_ms, "fps");
 
+  // The information runs use the first 120 frames: two threads on a shared 2-core machine can
+  // be very slow, and the point is the comparison, not the whole video.
+  const int info_frames = std::min(max_frames, 120);
   Run two, lite;
-  if (play(video, ModelVariant::kFull, 2, max_frames, 0, two)) {
+  if (play(video, ModelVariant::kFull, 2, info_frames, 0, two)) {
     ace::bench::emit("hand_pipeline", "tracking_frame_2t_ms", ace::bench::median(two.tracking_ms),
                      "ms");
   }
-  if (play(video, ModelVariant::kLite, 1, max_frames, 10, lite)) {
+  if (play(video, ModelVariant::kLite, 1, info_frames, 10, lite)) {
     ace::bench::emit("hand_pipeline", "tracking_frame_lite_ms",
                      ace::bench::median(lite.tracking_ms), "ms");
     std::printf("(info) lite detection frame median %.2f ms\n",
