@@ -4,7 +4,6 @@
 #define ACE_CAMERA_HAVE_OPENCV 1
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #endif
 
 #include <string>
@@ -30,7 +29,6 @@ const char* to_string(DecodeResult result) noexcept {
 struct MjpegDecoder::Impl {
   int width = 0;
   int height = 0;
-  cv::Mat decoded;  // BGR, reused by imdecode while the size stays the same
 };
 
 MjpegDecoder::MjpegDecoder() : impl_(std::make_unique<Impl>()) {}
@@ -44,15 +42,16 @@ Status MjpegDecoder::open(int width, int height) {
   if (width <= 0 || height <= 0) return Status::error("MJPEG decoder: size must be positive");
   impl_->width = width;
   impl_->height = height;
-  impl_->decoded.create(height, width, CV_8UC3);
   return Status::ok();
 }
 
 DecodeResult MjpegDecoder::decode(const std::uint8_t* jpeg, std::size_t bytes, MutablePlaneView dst,
                                   bool bgr) noexcept {
-  if (impl_->width == 0 || jpeg == nullptr || bytes < 4) return DecodeResult::Corrupt;
-  // Reject non-JPEG data before libjpeg sees it: SOI marker first.
-  if (jpeg[0] != 0xFF || jpeg[1] != 0xD8) return DecodeResult::Corrupt;
+  if (impl_->width == 0) return DecodeResult::Corrupt;
+  JpegInfo info;
+  last_check_ = parse_jpeg_header(jpeg, bytes, info);
+  if (last_check_ != JpegCheck::Ok) return DecodeResult::Corrupt;
+  if (info.width != impl_->width || info.height != impl_->height) return DecodeResult::WrongSize;
   const std::size_t row = static_cast<std::size_t>(impl_->width) * 3;
   if (dst.stride < static_cast<int>(row) ||
       static_cast<std::size_t>(dst.stride) * static_cast<std::size_t>(impl_->height - 1) + row >
@@ -60,20 +59,25 @@ DecodeResult MjpegDecoder::decode(const std::uint8_t* jpeg, std::size_t bytes, M
     return DecodeResult::WrongSize;
   }
   try {
-    const cv::Mat in(1, static_cast<int>(bytes), CV_8UC1, const_cast<std::uint8_t*>(jpeg));
-    cv::Mat& out = impl_->decoded;
-    cv::imdecode(in, cv::IMREAD_COLOR, &out);
-    if (out.empty()) return DecodeResult::Corrupt;
-    if (out.cols != impl_->width || out.rows != impl_->height || out.type() != CV_8UC3) {
-      impl_->decoded.create(impl_->height, impl_->width, CV_8UC3);
-      return DecodeResult::WrongSize;
-    }
+    // Padding after EOI (some cameras send whole transfer sizes) is left out.
+    const cv::Mat in(1, static_cast<int>(info.end), CV_8UC1, const_cast<std::uint8_t*>(jpeg));
+    // libjpeg decodes straight into the caller's buffer: imdecode keeps a destination whose
+    // size and type already match (orientation tags are ignored, so nothing rotates).
     cv::Mat target(impl_->height, impl_->width, CV_8UC3, dst.data,
                    static_cast<std::size_t>(dst.stride));
-    if (bgr) {
-      out.copyTo(target);
-    } else {
-      cv::cvtColor(out, target, cv::COLOR_BGR2RGB);
+    cv::imdecode(in, cv::IMREAD_COLOR | cv::IMREAD_IGNORE_ORIENTATION, &target);
+    if (target.empty()) return DecodeResult::Corrupt;
+    if (target.data != dst.data) return DecodeResult::WrongSize;  // it had to reallocate
+    if (!bgr) {
+      // In place, and a plain loop rather than cvtColor: no OpenCV worker threads here.
+      for (int y = 0; y < impl_->height; ++y) {
+        std::uint8_t* d = dst.data + static_cast<std::size_t>(y) * dst.stride;
+        for (int x = 0; x < impl_->width; ++x, d += 3) {
+          const std::uint8_t b = d[0];
+          d[0] = d[2];
+          d[2] = b;
+        }
+      }
     }
   } catch (...) {
     return DecodeResult::Corrupt;
