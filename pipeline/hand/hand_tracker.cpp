@@ -58,6 +58,14 @@ Status HandTracker::configure(const std::string& model_dir, ModelVariant variant
   for (Status& s : checks) {
     if (!s) return std::move(s).context("hand tracker");
   }
+  // XNNPACK's first invoke of a runtime is far slower than the rest (it touches every buffer
+  // and packs weights lazily); run both models once here so the first camera frame is not.
+  for (Interpreter* it : {&palm_, &landmark_}) {
+    for (float& v : it->input()) v = 0.0f;
+    if (it->invoke() != InvokeStatus::kOk) {
+      return Status::error("hand tracker: inference failed on the warm-up run");
+    }
+  }
   decoder_.set_options(PalmDecoderOptions{options.min_detection, 0.3f});
   side_ = side;
   options_ = options;
