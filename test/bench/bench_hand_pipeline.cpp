@@ -5,10 +5,11 @@
 //                       (forced with reset() on every 10th frame)
 //   video_fps           frames per second of tracker time over the whole video (decoding by
 //                       ffmpeg excluded; it runs in another process)
-//   tracking_frame_2t_ms, tracking_frame_lite_ms for information on the same frames.
+//   tracking_frame_2t_ms, tracking_frame_lite_ms for information (first 120 frames).
 // ACE_BENCH_QUICK=1 uses the first 60 frames. Needs scripts/fetch-models and the shared video
 // (ACE_SHARED_DIR, default ../shared).
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -101,20 +102,32 @@ int main() {
   if (!play(video, ModelVariant::kFull, 1, max_frames, 0, plain)) return 1;
   Run forced;
   if (!play(video, ModelVariant::kFull, 1, max_frames, 10, forced)) return 1;
-  std::printf("(info) %d frames, hand in %d; %zu forced detections\n", plain.frames,
-              plain.with_hand, forced.detection_ms.size());
+  std::printf("(info) %d frames, hand in %d; %zu forced detections, hand in %d of the %d frames\n",
+              plain.frames, plain.with_hand, forced.detection_ms.size(), forced.with_hand,
+              forced.frames);
+  if (plain.tracking_ms.empty() || forced.detection_ms.empty()) {
+    std::fprintf(stderr, "bench_hand_pipeline: the tracker never found the hand\n");
+    return 1;
+  }
+  // The minimum shows the undisturbed cost when other processes share the cores.
+  std::printf("(info) minimum: tracking frame %.2f ms, detection frame %.2f ms\n",
+              *std::min_element(plain.tracking_ms.begin(), plain.tracking_ms.end()),
+              *std::min_element(forced.detection_ms.begin(), forced.detection_ms.end()));
   ace::bench::emit("hand_pipeline", "tracking_frame_ms", ace::bench::median(plain.tracking_ms),
                    "ms");
   ace::bench::emit("hand_pipeline", "detection_frame_ms", ace::bench::median(forced.detection_ms),
                    "ms");
   ace::bench::emit("hand_pipeline", "video_fps", 1000.0 * plain.frames / plain.total_ms, "fps");
 
+  // The information runs use the first 120 frames: two threads on a shared 2-core machine can
+  // be very slow, and the point is the comparison, not the whole video.
+  const int info_frames = std::min(max_frames, 120);
   Run two, lite;
-  if (play(video, ModelVariant::kFull, 2, max_frames, 0, two)) {
+  if (play(video, ModelVariant::kFull, 2, info_frames, 0, two)) {
     ace::bench::emit("hand_pipeline", "tracking_frame_2t_ms", ace::bench::median(two.tracking_ms),
                      "ms");
   }
-  if (play(video, ModelVariant::kLite, 1, max_frames, 10, lite)) {
+  if (play(video, ModelVariant::kLite, 1, info_frames, 10, lite)) {
     ace::bench::emit("hand_pipeline", "tracking_frame_lite_ms",
                      ace::bench::median(lite.tracking_ms), "ms");
     std::printf("(info) lite detection frame median %.2f ms\n",
