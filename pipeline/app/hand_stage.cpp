@@ -1,5 +1,7 @@
 #include "pipeline/app/hand_stage.hpp"
 
+#include <algorithm>
+
 #include "pipeline/app/scripted_hand.hpp"
 
 namespace ace::app {
@@ -51,7 +53,12 @@ void HandStage::step(const CycleInfo& cycle) noexcept {
     }
     if (retargeter_ && retargeter_->retarget(keypoints_, q_)) {
       f.joint_count = static_cast<std::uint8_t>(joints_);
-      for (int j = 0; j < joints_; ++j) f.joints[static_cast<std::size_t>(j)] = q_[j];
+      // Robot hands take each joint's opening: 1 at the straight (lower) end, 0 fully flexed.
+      for (int j = 0; j < joints_; ++j) {
+        const double lo = retargeter_->lower()[j], hi = retargeter_->upper()[j];
+        f.joints[static_cast<std::size_t>(j)] =
+            hi > lo ? std::clamp((hi - q_[j]) / (hi - lo), 0.0, 1.0) : 1.0;
+      }
     } else if (retargeter_) {
       f.present = false;
     }

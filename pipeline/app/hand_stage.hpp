@@ -1,6 +1,7 @@
 #pragma once
 // Vision loop: one camera's hand. Takes a frame's wrist-frame keypoints (the scripted operator
-// hand, or the tracker on a video), retargets them onto the robot hand when the arm carries one,
+// hand, or the tracker on a video), retargets them onto the robot hand when the arm carries one
+// (published as each joint's opening, 0 closed .. 1 open, as the hand backends take it),
 // and publishes the newest result, stamped with the capture time, on a latest-value channel the
 // control loop reads without waiting. A frame without a hand publishes present = false; the
 // control loop then holds the hand's last target.

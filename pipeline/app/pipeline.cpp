@@ -5,6 +5,7 @@
 
 #include "firmware_like/report.hpp"
 #include "hal/dynamixel/emulator_motion.hpp"
+#include "hal/sim/sim_backend.hpp"
 #include "hal/xarm/xarm_backend.hpp"
 #include "pipeline/retarget/vector_retargeter.hpp"
 
@@ -165,16 +166,14 @@ Status Pipeline::build_robot_arm(int r) {
       break;
     }
     case BackendKind::sim: {
-      SimArmConfig sc;
-      sc.arm_count = chain.arm_count;
+      sim::SimConfig sc;
+      sc.model_path = a.model;
+      sc.tip = a.tip;
       sc.hand_count = chain.hand_count;
-      for (int i = 0; i < solver->dof(); ++i) {
-        sc.initial[static_cast<std::size_t>(i)] =
-            std::clamp(0.0, solver->lower(i), solver->upper(i));
-      }
-      auto sim = std::make_unique<SimArm>(sc);
-      sims_[static_cast<std::size_t>(r)] = sim.get();
-      backends_[static_cast<std::size_t>(r)] = std::move(sim);
+      sc.max_acceleration = config_.max_acceleration;
+      auto logged = std::make_unique<LoggedBackend>(std::make_unique<sim::SimBackend>(sc));
+      sims_[static_cast<std::size_t>(r)] = logged.get();
+      backends_[static_cast<std::size_t>(r)] = std::move(logged);
       break;
     }
   }

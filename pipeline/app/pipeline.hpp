@@ -24,11 +24,11 @@
 #include "pipeline/app/exo_stage.hpp"
 #include "pipeline/app/hand_stage.hpp"
 #include "pipeline/app/latency.hpp"
+#include "pipeline/app/logged_backend.hpp"
 #include "pipeline/app/messages.hpp"
 #include "pipeline/app/motion_stage.hpp"
 #include "pipeline/app/robot_stage.hpp"
 #include "pipeline/app/run_config.hpp"
-#include "pipeline/app/sim_arm.hpp"
 
 namespace ace::app {
 
@@ -81,7 +81,10 @@ class Pipeline {
   xarm::MockServer* xarm_mock(int robot_side) noexcept {
     return mocks_[static_cast<std::size_t>(robot_side)].get();
   }
-  SimArm* sim_arm(int robot_side) noexcept { return sims_[static_cast<std::size_t>(robot_side)]; }
+  // The simulated robot (hal/sim) behind a command log; null for other backends.
+  LoggedBackend* sim_arm(int robot_side) noexcept {
+    return sims_[static_cast<std::size_t>(robot_side)];
+  }
   ArmSolver* solver(int robot_side) noexcept {
     return solvers_[static_cast<std::size_t>(robot_side)].get();
   }
@@ -98,7 +101,7 @@ class Pipeline {
   std::array<std::unique_ptr<dxl::Emulator>, 2> emulators_;
   std::array<std::unique_ptr<xarm::MockServer>, 2> mocks_;
   std::array<std::unique_ptr<robot::RobotBackend>, 2> backends_;
-  std::array<SimArm*, 2> sims_{};
+  std::array<LoggedBackend*, 2> sims_{};
   std::array<int, 2> hand_joints_{};
   std::array<std::unique_ptr<ArmSolver>, 2> solvers_;
   std::array<std::unique_ptr<WristRing>, 2> wrist_rings_;
