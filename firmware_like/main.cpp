@@ -9,7 +9,7 @@
 namespace {
 
 constexpr ace::cmd::Command kCommands[] = {
-    {"run", "run the teleoperation pipeline (simulated rig by default; --config, --demo)", ace::cmd::run},
+    {"run", "run the teleoperation pipeline (simulated rig; --config, --demo)", ace::cmd::run},
     {"calib", "calibrate the exoskeleton (ace calib exo)", ace::cmd::calib},
     {"emu", "emulate a device: servo bus, robots, hand (ace emu --help)", ace::cmd::emu},
     {"episode", "summarize or check a recorded episode file", ace::cmd::episode},
