@@ -20,6 +20,7 @@
 #include "firmware_like/report.hpp"
 #include "firmware_like/stop_signal.hpp"
 #include "pipeline/app/pipeline.hpp"
+#include "pipeline/app/record_bridge.hpp"
 #include "pipeline/app/run_config.hpp"
 
 namespace ace::cmd {
@@ -170,7 +171,7 @@ constexpr cli::Option kOptions[] = {
     {"duration", "SECONDS", "stop after this long (0: until Ctrl-C)", "10"},
     {"rate", "HZ", "control loop rate (overrides loops.rate_hz)", nullptr},
     {"video", "PATH", "feed the hand stage from this video through the hand tracker", nullptr},
-    {"record", "PATH", "record the episode (commands, states, hands) to PATH", nullptr},
+    {"record", "PATH", "record the episode (measured joints, commands) to PATH (HDF5)", nullptr},
     {"render", "DIR", "write offscreen frames of the simulated robot to DIR", nullptr},
     {"telemetry", "FILE", "latency telemetry file written at exit (overrides telemetry.file)",
      nullptr},
@@ -272,15 +273,12 @@ int run(int argc, char** argv, int first) {
         "does not have",
         2);
   }
-  if (args.has("record")) {
-    return fail(
-        "--record: the episode recorder (pipeline/recorder) is not in this build; the "
-        "pipeline's recording ring is ready for it (docs/run.md)",
-        2);
-  }
-
   app::Pipeline pipeline;
   if (Status s = pipeline.build(config); !s) return fail(s.message(), 1);
+  app::RecordBridge recording;
+  if (args.has("record")) {
+    if (Status s = recording.start(pipeline, args.get("record")); !s) return fail(s.message(), 1);
+  }
   install_stop_signal_handlers();
   std::printf(
       "ace run: %s (%s), control %.0f Hz, vision %.0f Hz, commands %.0f Hz, backend %s, %s\n",
@@ -320,6 +318,12 @@ int run(int argc, char** argv, int first) {
   }
   const double ran = static_cast<double>(monotonic_now() - t0) * 1e-9;
   pipeline.stop();
+  if (args.has("record")) {
+    const Status r = recording.stop();
+    std::printf("%sace run: episode %s: %llu control records%s%s\n", tty ? "\n" : "",
+                recording.path().c_str(), static_cast<unsigned long long>(recording.records()),
+                r ? "" : "; ", r ? "" : r.message().c_str());
+  }
   if (tty) std::printf("\n");
   if (stop_requested())
     std::printf("ace run: stopped by signal %d; the robot was stopped\n", stop_signal());

@@ -66,6 +66,8 @@ class RobotStage final : public Stage {
   const robot::RobotCommand& last_sent() const noexcept { return out_; }
   const robot::RobotState& state() const noexcept { return state_; }
   const robot::CommandChain& chain() const noexcept { return chain_; }
+  // The chain's configuration (known from construction, before configure()).
+  const robot::ChainConfig& chain_config() const noexcept { return config_.chain; }
   // Live figures for the status line (relaxed atomics, any thread): the newest latencies.
   Nanos last_encoder_to_command() const noexcept {
     return live_e2e_.load(std::memory_order_relaxed);

@@ -6,7 +6,13 @@
 #include <memory>
 #include <thread>
 
+#include <unistd.h>
+
+#include <cstdio>
+#include <string>
+
 #include "pipeline/app/pipeline.hpp"
+#include "pipeline/app/record_bridge.hpp"
 
 #include <CppUTest/TestHarness.h>
 // After TestHarness.h, which it needs.
@@ -277,4 +283,35 @@ TEST(PlatformConfigs, EveryConfigRunsOnItsMockOrSim) {
     LONGS_EQUAL(0, p.ring_drops());
     LONGS_EQUAL(0, p.allocations_after_start());
   }
+}
+
+TEST_GROUP(Recording){void setup()
+                          override{MemoryLeakWarningPlugin::saveAndDisableNewDeleteOverloads();
+}
+void teardown() override {
+  MemoryLeakWarningPlugin::restoreNewDeleteOverloads();
+}
+}
+;
+
+TEST(Recording, SentCommandsBecomeAnEpisode) {
+  const std::string path = "/tmp/ace-run-record-test-" + std::to_string(::getpid()) + ".h5";
+  std::remove(path.c_str());
+  app::Pipeline p;
+  CHECK(p.build(fast_rig()).is_ok());
+  app::RecordBridge bridge;
+  const Status s = bridge.start(p, path);
+  if (!s) FAIL(s.message().c_str());
+  CHECK(p.start().is_ok());
+  sleep_ms(500);
+  p.stop();
+  CHECK(bridge.stop().is_ok());
+  CHECK(bridge.records() > 50);
+  // One record per command of the right arm.
+  CHECK(bridge.records() <= p.robot_stage(1)->sent());
+  LONGS_EQUAL(0, p.ring_drops());
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  CHECK(f != nullptr);
+  if (f != nullptr) std::fclose(f);
+  std::remove(path.c_str());
 }
