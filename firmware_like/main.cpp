@@ -11,8 +11,11 @@ namespace {
 constexpr ace::cmd::Command kCommands[] = {
     {"run", "run the teleoperation pipeline (simulated rig; --config, --demo)", ace::cmd::run},
     {"calib", "calibrate the exoskeleton (ace calib exo)", ace::cmd::calib},
+    {"hand", "track a hand through a video (ace hand --video PATH)", ace::cmd::hand},
+    {"camera", "find cameras, show their modes, grab frames (ace camera --help)", ace::cmd::camera},
     {"emu", "emulate a device: servo bus, robots, hand (ace emu --help)", ace::cmd::emu},
     {"episode", "summarize or check a recorded episode file", ace::cmd::episode},
+    {"replay", "stream a recorded episode's actions to a robot", ace::cmd::replay},
 };
 
 void print_usage() {
