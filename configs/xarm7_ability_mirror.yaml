@@ -28,4 +28,4 @@ robot:
     base_position: [0.0, -0.4, 0.0]
     end_effector: ability_hand
     host: 192.168.1.211
-telemetry: {file: ace-run-latency.txt}
+telemetry: {file: build/ace-run-latency.txt}

@@ -79,7 +79,7 @@ struct RunConfig {
   BaseControl base = BaseControl::none;
   double base_speed = 0.3;  // [m/s] fixed walking speed of the gesture command
 
-  std::string telemetry_file = "ace-run-latency.txt";
+  std::string telemetry_file = "build/ace-run-latency.txt";
 };
 
 const char* to_string(ExoSource s);
