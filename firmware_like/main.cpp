@@ -9,7 +9,7 @@
 namespace {
 
 constexpr ace::cmd::Command kCommands[] = {
-    {"run", "run the pipeline executive on the built-in demo rig", ace::cmd::run},
+    {"run", "run the teleoperation pipeline (simulated rig; --config, --demo)", ace::cmd::run},
     {"calib", "calibrate the exoskeleton (ace calib exo)", ace::cmd::calib},
     {"hand", "track a hand through a video (ace hand --video PATH)", ace::cmd::hand},
     {"camera", "find cameras, show their modes, grab frames (ace camera --help)", ace::cmd::camera},
