@@ -86,9 +86,15 @@ LIB_DIRS := firmware_like hal pipeline robots calib
 #   TEST_LDLIBS_<suite> += ...          extra libraries for one test suite
 #   BENCH_LDLIBS_<bench> += ...         extra libraries for one benchmark (peers such as KDL)
 #   BENCH_CPPFLAGS += ...               extra compile flags for benchmark objects
+#   GEN_SRCS += $(GEN)/<path>.cc        generated sources (the fragment adds the rule that makes
+#   GEN_HDRS += $(GEN)/<path>.h         them); their objects join the library, and every object
+#                                       waits for the generated headers (order-only)
 LIB_PKGS :=
 LIB_LDLIBS :=
 BENCH_CPPFLAGS :=
+GEN := build/gen
+GEN_SRCS :=
+GEN_HDRS :=
 include $(sort $(shell find $(LIB_DIRS) test -name module.mk 2>/dev/null))
 
 ifneq ($(CROSS),)
@@ -111,6 +117,8 @@ LIB_SRCS := $(filter-out $(ALLOC_SRC) $(MAIN_SRC),$(shell find $(LIB_DIRS) -name
 obj = $(patsubst %.cpp,$(OUT)/obj/%.o,$(1))
 
 LIB_OBJS := $(call obj,$(LIB_SRCS))
+GEN_OBJS := $(patsubst $(GEN)/%.cc,$(OUT)/obj/gen/%.o,$(GEN_SRCS))
+LIB_OBJS += $(GEN_OBJS)
 ALLOC_OBJ := $(call obj,$(ALLOC_SRC))
 LIBACE := $(OUT)/lib/libace.a
 ACE_BIN := $(OUT)/bin/ace
@@ -139,10 +147,16 @@ all: $(ACE_BIN) $(TEST_BINS)
 lib: $(LIBACE)
 tests: $(TEST_BINS)
 
-$(OUT)/obj/%.o: %.cpp
+$(OUT)/obj/%.o: %.cpp | $(GEN_HDRS)
 	@mkdir -p $(dir $@)
 	@echo "  CXX   $<"
 	$(Q)$(CXX) $(CPPFLAGS) $(CXXFLAGS) $(EXTRA_CXXFLAGS_$(firstword $(subst /, ,$<))) -c $< -o $@
+
+# Generated code is not held to the project's warning set.
+$(OUT)/obj/gen/%.o: $(GEN)/%.cc | $(GEN_HDRS)
+	@mkdir -p $(dir $@)
+	@echo "  CXX   $<"
+	$(Q)$(CXX) $(CPPFLAGS) $(filter-out -Werror -Wshadow,$(CXXFLAGS)) -w -c $< -o $@
 
 # Test sources see CppUTest's headers; nothing else does.
 $(OUT)/obj/test/%.o: CPPFLAGS += $(CPPUTEST_CFLAGS)

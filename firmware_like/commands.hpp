@@ -16,5 +16,6 @@ int camera(int argc, char** argv, int first);
 int episode(int argc, char** argv, int first);
 int replay(int argc, char** argv, int first);
 int hand(int argc, char** argv, int first);
+int stream(int argc, char** argv, int first);
 
 }  // namespace ace::cmd

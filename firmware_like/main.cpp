@@ -16,6 +16,7 @@ constexpr ace::cmd::Command kCommands[] = {
     {"emu", "emulate a device: servo bus, robots, hand (ace emu --help)", ace::cmd::emu},
     {"episode", "summarize or check a recorded episode file", ace::cmd::episode},
     {"replay", "stream a recorded episode's actions to a robot", ace::cmd::replay},
+    {"stream", "serve the gRPC hand-tracking stream from synthetic data", ace::cmd::stream},
 };
 
 void print_usage() {

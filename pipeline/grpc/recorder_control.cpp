@@ -1,0 +1,67 @@
+#include "pipeline/grpc/recorder_control.hpp"
+
+#include <utility>
+
+namespace ace::grpc_stream {
+
+namespace {
+
+void add_counts(const recorder::StreamCounts& c, ControlStatus& s) {
+  s.frames_written += c.written;
+  s.frames_dropped += c.dropped;
+}
+
+}  // namespace
+
+RecorderControl::RecorderControl(recorder::EpisodeControl& episodes, ModeHooks hooks)
+    : episodes_(episodes), hooks_(std::move(hooks)) {}
+
+ControlStatus RecorderControl::status() {
+  const recorder::EpisodeStatus e = episodes_.status();
+  ControlStatus s;
+  s.state = e.state;
+  s.episode_path = e.path;
+  s.outcome = e.outcome;
+  s.episodes_recorded = e.recorded;
+  s.requests_pending = e.pending;
+  s.message = e.message;
+  add_counts(e.control, s);
+  add_counts(e.exo, s);
+  add_counts(e.hand, s);
+  for (const auto& c : e.cameras) add_counts(c, s);
+  s.mode = hooks_.mode ? hooks_.mode() : mapping::Mode::normal;
+  s.started = hooks_.started ? hooks_.started() : false;
+  return s;
+}
+
+Status RecorderControl::start_episode(const std::string& task, const std::string& operator_name) {
+  if (!task.empty()) episodes_.set_task(task);
+  if (!operator_name.empty()) episodes_.set_operator(operator_name);
+  episodes_.start();
+  return Status::ok();
+}
+
+Status RecorderControl::stop_episode() {
+  episodes_.stop();
+  return Status::ok();
+}
+
+Status RecorderControl::discard_episode() {
+  episodes_.discard();
+  return Status::ok();
+}
+
+Status RecorderControl::mark_outcome(recorder::Outcome outcome) {
+  if (outcome == recorder::Outcome::Unknown) {
+    return Status::error("mark: the outcome must be success or failure");
+  }
+  episodes_.mark(outcome);
+  return Status::ok();
+}
+
+Status RecorderControl::set_mode(mapping::Mode mode) {
+  if (!hooks_.set_mode) return Status::error("mode switch: this run cannot change modes");
+  return hooks_.set_mode(mode);
+}
+
+}  // namespace ace::grpc_stream
