@@ -18,5 +18,6 @@ int replay(int argc, char** argv, int first);
 int hand(int argc, char** argv, int first);
 int eval(int argc, char** argv, int first);
 int robot(int argc, char** argv, int first);
+int stream(int argc, char** argv, int first);
 
 }  // namespace ace::cmd
