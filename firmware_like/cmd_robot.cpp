@@ -1,12 +1,15 @@
 #include "firmware_like/cmd_robot.hpp"
 
+#include <sys/stat.h>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "firmware_like/cli.hpp"
+#include "pipeline/ik/arm_catalog.hpp"
 #include "pipeline/ik/model_export.hpp"
 #include "pipeline/kinematics/forward_kinematics.hpp"
 #include "pipeline/kinematics/model_yaml.hpp"
@@ -18,7 +21,7 @@ namespace {
 constexpr cli::Option kImportOptions[] = {
     {"base", "LINK", "base link of the chain (default: the URDF's root link)"},
     {"tip", "LINK", "tip link of the chain (required)"},
-    {"out", "FILE", "write the model file here (default: standard output)"},
+    {"out", "FILE", "write the model file here (default: standard output); also -o FILE"},
     {"name", "NAME", "model name (default: the URDF robot name)"},
 };
 constexpr cli::Option kShowOptions[] = {
@@ -29,21 +32,42 @@ constexpr cli::Option kShowOptions[] = {
 void usage() {
   std::printf(
       "usage: ace robot <import|show> [options]\n\n"
-      "  import <file.urdf> --tip T [--base B] [--out model.yaml]\n"
+      "  import <file.urdf> --tip T [--base B] [-o model.yaml]\n"
       "         writes the base-to-tip chain of a URDF as a model file (ace-model/1)\n"
-      "  show <model.yaml> [--tip T] [--base B]\n"
+      "  show <model.yaml | arm name> [--tip T] [--base B]\n"
       "         prints the chain, its limits and the FK of the zero pose\n\n"
       "'ace robot <import|show> --help' describes each.\n");
 }
 
-int import_command(int argc, char** argv, int first) {
+// "-o FILE" is accepted for "--out FILE".
+std::vector<char*> with_long_out(int argc, char** argv) {
+  static char out_flag[] = "--out";
+  std::vector<char*> v(argv, argv + argc);
+  for (char*& a : v) {
+    if (std::strcmp(a, "-o") == 0) a = out_flag;
+  }
+  return v;
+}
+
+// A model file path, or a catalog name (xarm7, panda, ...) resolved against robots/.
+std::string model_path(const std::string& name) {
+  struct stat st;
+  if (stat(name.c_str(), &st) == 0) return name;
+  if (const ik::ArmEntry* arm = ik::find_arm(name)) return arm->file;
+  return name;
+}
+
+int import_command(int argc_in, char** argv_in, int first) {
+  std::vector<char*> argv_long = with_long_out(argc_in, argv_in);
+  const int argc = argc_in;
+  char** argv = argv_long.data();
   cli::Args args;
   if (Status s = args.parse(argc, argv, first, kImportOptions); !s) {
     std::fprintf(stderr, "ace robot import: %s\n", s.message().c_str());
     return 2;
   }
   if (args.help_requested()) {
-    cli::print_help("ace robot import <file.urdf> --tip LINK [--base LINK] [--out FILE]",
+    cli::print_help("ace robot import <file.urdf> --tip LINK [--base LINK] [-o|--out FILE]",
                     "Reads a URDF's joint tree and writes the joints from the base link to the "
                     "tip link as a\nmodel file (ace-model/1, SI units). Errors name the URDF line.",
                     kImportOptions);
@@ -104,8 +128,9 @@ int show_command(int argc, char** argv, int first) {
     return 2;
   }
   if (args.help_requested()) {
-    cli::print_help("ace robot show <model.yaml> [--tip NAME] [--base LINK]",
-                    "Prints a model file's chain (joints, limits) and the tip pose at q = 0.",
+    cli::print_help("ace robot show <model.yaml | arm name> [--tip NAME] [--base LINK]",
+                    "Prints a model file's chain (joints, limits) and the tip pose at q = 0.\n"
+                    "Arm names: xarm7, panda, gr1_left, gr1_right, h1_left, h1_right, z1.",
                     kShowOptions);
     return 0;
   }
@@ -118,7 +143,7 @@ int show_command(int argc, char** argv, int first) {
   kinematics::BuildOptions options;
   options.tip = args.get("tip");
   options.base = args.get("base");
-  Status s = kinematics::load_model_file(args.positional()[0], spec);
+  Status s = kinematics::load_model_file(model_path(args.positional()[0]), spec);
   if (s) s = model.build(spec, options);
   if (!s) {
     std::fprintf(stderr, "ace robot show: %s\n", s.message().c_str());
