@@ -20,7 +20,12 @@ else
   Q :=
 endif
 
+# The ASan variant is built with Debian's clang and libFuzzer's coverage instrumentation, so one
+# build serves both the sanitized test suites and the fuzz targets.
 ifeq ($(SAN),fuzz)
+  override SAN := asan
+endif
+ifeq ($(SAN),asan)
   CXX := clang++
 else
   CXX := $(CROSS)g++
@@ -47,6 +52,11 @@ else
   VARIANT := $(if $(SAN),$(SAN),release)
   EMU ?=
   CPPUTEST_CFLAGS := $(shell pkg-config --cflags cpputest 2>/dev/null)
+  # Under clang's ASan, CppUTest's own leak detector would clash with the sanitizer's operator
+  # new; LeakSanitizer reports leaks there instead.
+  ifeq ($(SAN),asan)
+    CPPUTEST_CFLAGS += -DCPPUTEST_MEM_LEAK_DETECTION_DISABLED
+  endif
   CPPUTEST_LIBS := $(shell pkg-config --libs cpputest 2>/dev/null || echo -lCppUTest -lCppUTestExt)
 endif
 
@@ -56,9 +66,8 @@ else
   OUT := build/$(VARIANT)
 endif
 
-SAN_FLAGS_asan := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
-# libFuzzer builds use Debian's clang; every object gets coverage, the fuzz binaries the driver.
-SAN_FLAGS_fuzz := -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+SAN_FLAGS_asan := -fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined \
+  -fno-omit-frame-pointer
 SAN_FLAGS_tsan := -fsanitize=thread -fno-omit-frame-pointer
 ifneq ($(SAN),)
   ifeq ($(SAN_FLAGS_$(SAN)),)
@@ -67,7 +76,12 @@ ifneq ($(SAN),)
 endif
 SAN_FLAGS := $(SAN_FLAGS_$(SAN))
 
-OPT ?= -O2
+# Sanitized variants build at -O1: they exist to find bugs, and build in about half the time.
+ifeq ($(SAN),)
+  OPT ?= -O2
+else
+  OPT ?= -O1
+endif
 WARN := -Wall -Wextra -Werror -Wshadow -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual
 CPPFLAGS := -I. -isystem /usr/include/eigen3 -DEIGEN_MPL2_ONLY -D_GNU_SOURCE
 CXXFLAGS := -std=c++20 $(OPT) -g $(WARN) -fno-plt -pthread $(SAN_FLAGS) -MMD -MP
@@ -198,9 +212,10 @@ $(OUT)/fuzz/%: $(OUT)/obj/test/fuzz/%.o $(ALLOC_OBJ) $(LIBACE)
 	@echo "  LINK  $@"
 	$(Q)$(CXX) $(LDFLAGS) -fsanitize=fuzzer -o $@ $^ $(LDLIBS)
 
-# Each fuzz target runs for FUZZ_SECONDS from its seed corpus test/fuzz/corpus/<target>/.
+# Each fuzz target runs for FUZZ_SECONDS from its seed corpus test/fuzz/corpus/<target>/; the
+# targets link against the ASan variant's objects (build/asan/).
 fuzz:
-	$(Q)$(MAKE) --no-print-directory SAN=fuzz fuzz-run
+	$(Q)$(MAKE) --no-print-directory SAN=asan fuzz-run
 
 fuzz-run: $(FUZZ_BINS)
 	@FUZZ_SECONDS=$(FUZZ_SECONDS) scripts/run-fuzz $(FUZZ_BINS)
@@ -219,7 +234,7 @@ format-check:
 	$(Q)clang-format --dry-run --Werror $(FORMAT_FILES) && echo "format: clean"
 
 clean:
-	rm -rf build/obj build/lib build/bin build/test build/asan build/tsan build/fuzz build/aarch64
+	rm -rf build/obj build/lib build/bin build/test build/asan build/tsan build/aarch64
 
 help:
 	@sed -n '1,14p' Makefile

@@ -20,4 +20,14 @@ void MonotonicClock::sleep_until(Nanos deadline) noexcept {
   }
 }
 
+void MonotonicClock::spin_until(Nanos deadline) noexcept {
+  while (monotonic_now() < deadline) {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#elif defined(__aarch64__)
+    asm volatile("yield");
+#endif
+  }
+}
+
 }  // namespace ace

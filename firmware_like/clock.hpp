@@ -21,6 +21,10 @@ class Clock {
   virtual Nanos now() noexcept = 0;
   // Sleeps until the absolute time `deadline` (returns at once if it has passed).
   virtual void sleep_until(Nanos deadline) noexcept = 0;
+  // Busy-waits until `deadline`: the last stretch before a deadline, where waking a sleeping
+  // core would cost more than the wait itself.
+  // Simulated clocks just jump there.
+  virtual void spin_until(Nanos deadline) noexcept { sleep_until(deadline); }
 };
 
 // clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME): absolute deadlines never drift.
@@ -28,6 +32,7 @@ class MonotonicClock final : public Clock {
  public:
   Nanos now() noexcept override { return monotonic_now(); }
   void sleep_until(Nanos deadline) noexcept override;
+  void spin_until(Nanos deadline) noexcept override;
 };
 
 // A clock that only moves when told to; sleeping jumps straight to the deadline.

@@ -100,7 +100,12 @@ void Loop::shutdown() noexcept {
 }
 
 void Loop::run_one_cycle(Nanos deadline) noexcept {
-  clock_.sleep_until(deadline);
+  if (config_.spin > 0) {
+    clock_.sleep_until(deadline - config_.spin);
+    clock_.spin_until(deadline);
+  } else {
+    clock_.sleep_until(deadline);
+  }
   const Nanos start = clock_.now();
   wake_latency_.record(start - deadline);
   if (previous_start_valid_) {

@@ -25,6 +25,10 @@ struct LoopConfig {
   int fifo_priority = 0;                       // 0: leave the scheduling policy as it is
   int cpu = -1;                                // -1: no affinity
   Nanos publish_every = 100 * kNanosPerMilli;  // live summary interval
+  // Wake this long before each deadline and busy-wait the rest. A sleeping core takes tens to
+  // hundreds of microseconds to wake (idle states, virtual machines); spinning the last stretch
+  // hides that at the price of spin/period of one core. 0: sleep all the way.
+  Nanos spin = 0;
 };
 
 // A small snapshot published while the loop runs, for status lines in other threads.

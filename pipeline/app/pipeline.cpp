@@ -217,6 +217,7 @@ Status Pipeline::build(const RunConfig& config) {
   cc.period = period_of(config_.rate_hz);
   cc.fifo_priority = config_.control_fifo_priority;
   cc.cpu = config_.control_cpu;
+  cc.spin = static_cast<Nanos>(config_.control_spin_us * 1000.0);
   LoopConfig vc;
   vc.name = "vision";
   vc.period = period_of(config_.vision_rate_hz);

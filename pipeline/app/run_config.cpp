@@ -186,14 +186,15 @@ Status read_all(const YamlMap& root, RunConfig& c) {
   YamlMap loops;
   if (Status s = root.map("loops", loops); !s) return s;
   if (Status s = loops.check_keys(
-          {"rate_hz", "vision_rate_hz", "command_rate_hz", "fifo_priority", "cpu"});
+          {"rate_hz", "vision_rate_hz", "command_rate_hz", "fifo_priority", "cpu", "spin_us"});
       !s)
     return s;
   for (Status s : {loops.read("rate_hz", c.rate_hz, 1.0, 20000.0),
                    loops.read("vision_rate_hz", c.vision_rate_hz, 1.0, 1000.0),
                    loops.read("command_rate_hz", c.command_rate_hz, 1.0, 20000.0),
                    loops.read("fifo_priority", c.control_fifo_priority, 0, 99),
-                   loops.read("cpu", c.control_cpu, -1, 1023)}) {
+                   loops.read("cpu", c.control_cpu, -1, 1023),
+                   loops.read("spin_us", c.control_spin_us, 0.0, 1000.0)}) {
     if (!s) return s;
   }
   if (c.command_rate_hz > c.rate_hz) {

@@ -53,6 +53,9 @@ struct RunConfig {
   double command_rate_hz = 250.0;  // robot commands (<= rate_hz; a divisor of it is best)
   int control_fifo_priority = 0;   // 0: normal scheduling
   int control_cpu = -1;
+  // The control loop busy-waits this last stretch before each deadline (docs/executive.md):
+  // waking a sleeping core costs more than that on most boards and every virtual machine.
+  double control_spin_us = 100.0;
 
   // Exoskeleton.
   ExoSource exo_source = ExoSource::emulator;

@@ -2,20 +2,21 @@
 
 namespace ace::eval {
 
-void ExoHand::configure(const ExoModel& model, const ExoQ& rest,
-                        const Eigen::Matrix3d& rest_rotation) {
+Status ExoHand::configure(const ExoModel& model, const ExoQ& rest,
+                          const Eigen::Matrix3d& rest_rotation) {
   model_ = &model;
   ik::IkParams p;
   p.position_tolerance = 2e-5;
   // Position first: an arm holds its wrist orientation only loosely while it reaches.
   p.orientation_weight = 0.01;
-  p.require_orientation = false;
+  p.position_first = false;  // weighted pose; the tiny orientation weight lets position lead
   p.max_iterations = 25;
-  p.restart_after = 1000;  // never jump to a random posture: a human arm moves continuously
-  ik_.configure(model, p);
+  p.restarts = false;  // never jump to a random posture: a human arm moves continuously
+  if (Status s = ik_.configure(model, p); !s) return s;
   rest_ = rest;
   rest_rotation_ = rest_rotation;
   q_ = rest;
+  return Status::ok();
 }
 
 void ExoHand::reset() {

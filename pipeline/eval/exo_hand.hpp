@@ -13,7 +13,7 @@ namespace ace::eval {
 
 class ExoHand {
  public:
-  void configure(const ExoModel& model, const ExoQ& rest, const Eigen::Matrix3d& rest_rotation);
+  Status configure(const ExoModel& model, const ExoQ& rest, const Eigen::Matrix3d& rest_rotation);
   // Posture for a hand position (operator frame); the result is within the joint limits.
   const ExoQ& solve(const Eigen::Vector3d& hand);
   const ExoQ& q() const { return q_; }

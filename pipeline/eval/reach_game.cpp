@@ -26,7 +26,7 @@ bool reachable(const kinematics::Model<Dof>& model, const Eigen::Matrix<double, 
   ik::ArmIk<Dof> solver;
   ik::IkParams params;
   params.orientation_weight = 0.0;
-  params.require_orientation = false;
+  params.position_first = true;
   params.position_tolerance = 1e-4;
   params.max_iterations = 200;
   params.restart_after = 40;
@@ -91,8 +91,8 @@ Status run_reach(const Rig& rig, const RunSpec& spec, RunResult& out) {
     auto a = std::make_unique<ArmState>();
     a->method = make_method(spec.method, r, game, rig.robot_from_operator);
     a->robot.configure(r.robot, r.robot_home);
-    a->hand.configure(r.exo, r.exo_rest, r.hand_rest_rotation);
-    a->planner.configure(r.exo, r.exo_rest, r.hand_rest_rotation);
+    if (Status s = a->hand.configure(r.exo, r.exo_rest, r.hand_rest_rotation); !s) return s;
+    if (Status s = a->planner.configure(r.exo, r.exo_rest, r.hand_rest_rotation); !s) return s;
     a->op.reset(spec.profile, static_cast<std::uint64_t>(side), r.hand_rest);
     if (live) {
       a->source = spec.live[static_cast<std::size_t>(side)];

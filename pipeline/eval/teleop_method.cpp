@@ -1,5 +1,6 @@
 #include "pipeline/eval/teleop_method.hpp"
 
+#include <cstdio>
 #include <numbers>
 
 #include "pipeline/kinematics/forward_kinematics.hpp"
@@ -15,10 +16,14 @@ class AceMethod final : public TeleopMethod {
     p.position_tolerance = 1e-5;
     // The game scores position only; the orientation follows the operator's wrist loosely.
     p.orientation_weight = 0.01;
-    p.require_orientation = false;
+    p.position_first = false;  // weighted pose; the tiny orientation weight lets position lead
     p.max_iterations = 20;
-    p.restart_after = 1000;  // warm-started every cycle: a random restart would be a jump
-    ik_.configure(arm_.robot, p);
+    p.restarts = false;  // warm-started every cycle: a random restart would be a jump
+    // The arm model was validated when the rig loaded it; a failure here leaves the solver
+    // unconfigured, its solves report invalid input and the method holds the arm.
+    if (Status s = ik_.configure(arm_.robot, p); !s) {
+      std::fprintf(stderr, "ace eval: arm IK: %s\n", s.message().c_str());
+    }
     reset();
   }
 

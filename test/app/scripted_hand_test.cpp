@@ -1,6 +1,7 @@
 // The scripted hand: each pose's geometry as the mapping and the gestures read it.
 
 #include <cmath>
+#include <memory>
 
 #include "pipeline/app/latency.hpp"
 #include "pipeline/app/scripted_hand.hpp"

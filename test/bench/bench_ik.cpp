@@ -23,6 +23,7 @@
 #include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/frames.hpp>
 #include <kdl/jntarray.hpp>
+#include <memory>
 
 #include <algorithm>
 #include <chrono>

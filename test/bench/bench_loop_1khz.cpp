@@ -1,6 +1,7 @@
 // Bench `loop_1khz`: period error of a 1 kHz loop, idle and with a competing CPU load on every
 // core, with default scheduling (what a user without RT privileges gets) and, where the
-// process may, SCHED_FIFO.
+// process may, SCHED_FIFO. The headline rows use the control loop's own configuration (sleep to
+// kControlSpin before each deadline, spin the rest); the `sleep_only_` rows sleep all the way.
 
 #include <atomic>
 #include <cstdio>
@@ -37,7 +38,10 @@ struct Result {
   bool fifo_ok = true;
 };
 
-Result run_loop(double seconds, bool load, int fifo_priority) {
+// The spin margin `ace run` gives its control loop (docs/executive.md).
+constexpr ace::Nanos kControlSpin = 100 * ace::kNanosPerMicro;
+
+Result run_loop(double seconds, bool load, int fifo_priority, ace::Nanos spin) {
   std::atomic<bool> stop_load{false};
   std::vector<std::thread> hogs;
   if (load) {
@@ -54,7 +58,9 @@ Result run_loop(double seconds, bool load, int fifo_priority) {
     (void)ace::rt::set_timer_slack(1);  // as the executive does for every loop thread
     if (fifo_priority > 0) result.fifo_ok = ace::rt::set_fifo_priority(fifo_priority).ok;
     ace::MonotonicClock clock;
-    ace::Loop loop({"bench", ace::kNanosPerMilli}, clock);
+    ace::LoopConfig config{"bench", ace::kNanosPerMilli};
+    config.spin = spin;
+    ace::Loop loop(config, clock);
     WorkStage work;
     (void)loop.add(work);
     if (!loop.configure() || !loop.activate()) std::exit(1);
@@ -83,9 +89,11 @@ void report(const std::string& prefix, const Result& r) {
 
 int main() {
   const double seconds = std::getenv("ACE_BENCH_QUICK") != nullptr ? 2.0 : 10.0;
-  report("", run_loop(seconds, false, 0));
-  report("loaded_", run_loop(seconds, true, 0));
-  const Result fifo = run_loop(seconds, true, 80);
+  report("", run_loop(seconds, false, 0, kControlSpin));
+  report("sleep_only_", run_loop(seconds, false, 0, 0));
+  report("loaded_", run_loop(seconds, true, 0, kControlSpin));
+  report("sleep_only_loaded_", run_loop(seconds, true, 0, 0));
+  const Result fifo = run_loop(seconds, true, 80, kControlSpin);
   if (fifo.fifo_ok) {
     report("fifo_loaded_", fifo);
   } else {

@@ -68,7 +68,7 @@ TEST(JointMatching, AceScalesHandMotion) {
   const GameConfig& g = *find_game_config("mm");
   auto ace_method = make_method(MethodKind::kAce, a, g, test::rig().robot_from_operator);
   ExoHand hand;
-  hand.configure(a.exo, a.exo_rest, a.hand_rest_rotation);
+  CHECK_TRUE(hand.configure(a.exo, a.exo_rest, a.hand_rest_rotation).is_ok());
   const Eigen::Vector3d dh(0.01, 0.02, -0.015);
   const ExoQ q = hand.solve(a.hand_rest + dh);
   CHECK_TRUE((hand.forward(q) - (a.hand_rest + dh)).norm() < 1e-4);

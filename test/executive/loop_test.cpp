@@ -190,3 +190,55 @@ TEST(Loop, PublishesSnapshotsWhileRunning) {
   CHECK_TRUE(loop.snapshots().read_new(snap));
   CHECK_TRUE(snap.cycles >= 20 && snap.cycles <= 25);
 }
+
+namespace {
+
+// Logs how the loop waits: where it sleeps to and where it spins to.
+class WaitLogClock final : public ace::Clock {
+ public:
+  Nanos now() noexcept override { return now_; }
+  void sleep_until(Nanos d) noexcept override {
+    sleeps.push_back(d);
+    if (d > now_) now_ = d;
+  }
+  void spin_until(Nanos d) noexcept override {
+    spins.push_back(d);
+    if (d > now_) now_ = d;
+  }
+  Nanos now_ = 5'000'000;
+  std::vector<Nanos> sleeps, spins;
+};
+
+}  // namespace
+
+TEST(Loop, SpinMarginSleepsToJustBeforeTheDeadlineThenSpinsOntoIt) {
+  WaitLogClock wait_clock;
+  wait_clock.sleeps.reserve(8);
+  wait_clock.spins.reserve(8);
+  ace::LoopConfig config{"spin", kNanosPerMilli};
+  config.spin = 200'000;
+  ace::Loop loop(config, wait_clock);
+  RecordingStage a("a", journal);
+  CHECK_TRUE(loop.add(a).is_ok());
+  CHECK_TRUE(loop.configure().is_ok());
+  CHECK_TRUE(loop.activate().is_ok());
+  loop.run_cycles(3);
+  loop.shutdown();
+  CHECK_EQUAL(3u, wait_clock.sleeps.size());
+  CHECK_EQUAL(3u, wait_clock.spins.size());
+  for (std::size_t k = 0; k < 3; ++k) {
+    const Nanos deadline = 5'000'000 + static_cast<Nanos>(k + 1) * kNanosPerMilli;
+    CHECK_EQUAL(deadline - 200'000, wait_clock.sleeps[k]);
+    CHECK_EQUAL(deadline, wait_clock.spins[k]);
+  }
+  CHECK_EQUAL(0, loop.wake_latency().max());
+}
+
+TEST(Loop, MonotonicSpinNeverReturnsBeforeItsDeadline) {
+  ace::MonotonicClock real;
+  for (int i = 0; i < 20; ++i) {
+    const Nanos deadline = real.now() + 20'000;
+    real.spin_until(deadline);
+    CHECK_TRUE(real.now() >= deadline);
+  }
+}

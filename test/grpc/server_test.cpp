@@ -3,6 +3,7 @@
 // service in front of a handler.
 
 #include <chrono>
+#include <memory>
 #include <thread>
 
 #include "pipeline/grpc/server.hpp"

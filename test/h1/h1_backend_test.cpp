@@ -1,6 +1,8 @@
 // The H1 arm + Inspire hand backend against simulated MIT motors on the loopback CAN bus and a
 // simulated hand over a real pty, on a simulated clock.
 
+#include <memory>
+
 #include "hal/h1/h1_arm_backend.hpp"
 
 #include "firmware_like/alloc_guard.hpp"

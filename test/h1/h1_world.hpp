@@ -21,7 +21,9 @@ class H1World final : public Clock {
  public:
   static constexpr Nanos kTick = kNanosPerMilli;
 
-  H1World() : bus(std::make_unique<can::LoopbackBus>()), motors(std::make_unique<mit::MitMotorBusSim>()) {}
+  H1World()
+      : bus(std::make_unique<can::LoopbackBus>()),
+        motors(std::make_unique<mit::MitMotorBusSim>()) {}
   ~H1World() override {
     if (watch_fd >= 0) ::close(watch_fd);
   }

@@ -72,11 +72,11 @@ class Writer {
       case FbValue::Kind::kTable:
         return table(*v.table);
       case FbValue::Kind::kTables: {
-        const std::size_t pos = append(static_cast<std::uint32_t>(v.tables.size()));
+        const std::size_t pos = append(static_cast<std::uint32_t>(v.tables->size()));
         const std::size_t slots = out.size();
-        out.resize(slots + 4 * v.tables.size(), 0);
-        for (std::size_t i = 0; i < v.tables.size(); ++i) {
-          patch_offset(slots + 4 * i, table(v.tables[i]));
+        out.resize(slots + 4 * v.tables->size(), 0);
+        for (std::size_t i = 0; i < v.tables->size(); ++i) {
+          patch_offset(slots + 4 * i, table((*v.tables)[i]));
         }
         return pos;
       }
@@ -127,7 +127,7 @@ FbValue fb_table(FbTable t) {
 FbValue fb_tables(std::vector<FbTable> t) {
   FbValue v;
   v.kind = FbValue::Kind::kTables;
-  v.tables = std::move(t);
+  v.tables = std::make_shared<std::vector<FbTable>>(std::move(t));
   return v;
 }
 

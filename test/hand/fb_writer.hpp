@@ -19,8 +19,9 @@ struct FbValue {
   enum class Kind { kU8, kI32, kU32, kTable, kTables, kInts, kBytes, kString };
   Kind kind = Kind::kU8;
   std::int64_t scalar = 0;
+  // Held through pointers: FbTable holds FbValue, which is incomplete here.
   std::shared_ptr<FbTable> table;
-  std::vector<FbTable> tables;
+  std::shared_ptr<std::vector<FbTable>> tables;
   std::vector<std::int32_t> ints;
   std::vector<std::uint8_t> bytes;
 };
