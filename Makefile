@@ -82,9 +82,16 @@ ifeq ($(SAN),)
 else
   OPT ?= -O1
 endif
+# Debug information: full for the host release build (the one that is debugged); line tables only
+# for the sanitizer and cross variants, which need file:line in reports and build much faster so.
+ifeq ($(SAN)$(CROSS),)
+  DEBUG ?= -g
+else
+  DEBUG ?= -g1
+endif
 WARN := -Wall -Wextra -Werror -Wshadow -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual
 CPPFLAGS := -I. -isystem /usr/include/eigen3 -DEIGEN_MPL2_ONLY -D_GNU_SOURCE
-CXXFLAGS := -std=c++20 $(OPT) -g $(WARN) -fno-plt -pthread $(SAN_FLAGS) -MMD -MP
+CXXFLAGS := -std=c++20 $(OPT) $(DEBUG) $(WARN) -fno-plt -pthread $(SAN_FLAGS) -MMD -MP
 LDFLAGS := -pthread $(SAN_FLAGS)
 ifneq ($(CROSS),)
   LDFLAGS += -L$(TARGET_LIBDIR) -Wl,-rpath-link,$(TARGET_LIBDIR)

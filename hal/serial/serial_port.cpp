@@ -66,6 +66,28 @@ speed_t standard_speed(std::uint32_t baud) {
   }
 }
 
+// The inverse of standard_speed (0 for anything else).
+std::uint32_t standard_baud(speed_t speed) {
+  for (const std::uint32_t baud :
+       {9600u, 19200u, 38400u, 57600u, 115200u, 230400u, 460800u, 500000u, 921600u, 1000000u,
+        1500000u, 2000000u, 2500000u, 3000000u, 3500000u, 4000000u}) {
+    if (standard_speed(baud) == speed) return baud;
+  }
+  return 0;
+}
+
+// Reads back the applied output rate: termios2 where the kernel has it; where it does not
+// (ENOSYS, as under qemu-user, which forwards no TCGETS2), the classic termios constant, which
+// is exact for the standard rates, the only ones such a system can set.
+int read_back_rate(int fd, std::uint32_t& applied) {
+  const int err = get_rate_termios2(fd, applied);
+  if (err != ENOSYS) return err;
+  termios t{};
+  if (tcgetattr(fd, &t) != 0) return errno;
+  applied = standard_baud(cfgetospeed(&t));
+  return 0;
+}
+
 bool is_loss(int err) {
   return err == EIO || err == ENXIO || err == ENODEV || err == EBADF;
 }
@@ -85,6 +107,9 @@ std::string open_error_advice(int err, const std::string& path) {
              path + "')";
     case EBUSY:
       return "device busy. Another program holds it open (check with 'fuser " + path + "')";
+    case ENOSYS:
+      return "this system cannot set non-standard rates (no termios2 TCSETS2, e.g. under "
+             "qemu-user); use a standard rate such as 57600, 115200, 1000000 or 2000000";
     default:
       return std::strerror(err);
   }
@@ -155,7 +180,7 @@ int SerialPort::open_configured(std::uint32_t& applied) noexcept {
     return err;
   }
   // Some drivers accept TCSETS2 and silently keep the old rate; only the read-back is truth.
-  if (const int err = get_rate_termios2(fd, applied); err != 0) {
+  if (const int err = read_back_rate(fd, applied); err != 0) {
     ::close(fd);
     return err;
   }

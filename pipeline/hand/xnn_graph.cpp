@@ -4,11 +4,12 @@
 
 #include "pipeline/hand/op_check.hpp"
 
-#if __has_include(<xnnpack.h>)
-#include <xnnpack.h>
-#define ACE_HAND_HAVE_XNNPACK 1
-#else
+// The build decides (pipeline/hand/module.mk): a cross compiler may see the host's header.
+#ifndef ACE_HAND_HAVE_XNNPACK
 #define ACE_HAND_HAVE_XNNPACK 0
+#endif
+#if ACE_HAND_HAVE_XNNPACK
+#include <xnnpack.h>
 #endif
 
 namespace ace::hand {

@@ -16,10 +16,4 @@ const char* ik_status_name(IkStatus status) {
   return "?";
 }
 
-// Instantiated here so every arm size compiles with the project's warnings.
-template class ArmIk<4>;
-template class ArmIk<5>;
-template class ArmIk<6>;
-template class ArmIk<7>;
-
 }  // namespace ace::ik

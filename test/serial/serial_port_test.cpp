@@ -85,8 +85,13 @@ TEST(SerialPort, StandardRateIsRawAndReadsBack) {
 }
 
 TEST(SerialPort, NonStandardRateThroughBother) {
-  CHECK_TRUE(port.open(pty.slave_path(), SerialOptions{250000}).is_ok());
+  const Status s = port.open(pty.slave_path(), SerialOptions{250000});
   std::uint32_t rate = 0;
+  if (!s.is_ok()) {
+    // Only a system without termios2 (qemu-user) may refuse, and it must say why.
+    STRCMP_CONTAINS("no termios2", s.message().c_str());
+    return;
+  }
   CHECK_EQUAL(0, get_rate_termios2(port.fd(), rate));
   CHECK_EQUAL(250000u, rate);
 }
