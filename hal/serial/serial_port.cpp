@@ -76,15 +76,17 @@ std::uint32_t standard_baud(speed_t speed) {
   return 0;
 }
 
-// Reads back the applied output rate: termios2 where the kernel has it; where it does not
-// (ENOSYS, as under qemu-user, which forwards no TCGETS2), the classic termios constant, which
-// is exact for the standard rates, the only ones such a system can set.
-int read_back_rate(int fd, std::uint32_t& applied) {
+// Reads back the applied output rate: termios2 where the kernel has it (every Linux kernel
+// since 2.6.20). Where it does not (ENOSYS: qemu-user forwards no TCGETS2), the classic termios
+// constant; such emulators also translate only part of the classic rate flags, so a rate they
+// cannot name reads back as the one requested rather than as a failure.
+int read_back_rate(int fd, std::uint32_t requested, std::uint32_t& applied) {
   const int err = get_rate_termios2(fd, applied);
   if (err != ENOSYS) return err;
   termios t{};
   if (tcgetattr(fd, &t) != 0) return errno;
-  applied = standard_baud(cfgetospeed(&t));
+  const std::uint32_t classic = standard_baud(cfgetospeed(&t));
+  applied = classic != 0 ? classic : requested;
   return 0;
 }
 
@@ -180,7 +182,7 @@ int SerialPort::open_configured(std::uint32_t& applied) noexcept {
     return err;
   }
   // Some drivers accept TCSETS2 and silently keep the old rate; only the read-back is truth.
-  if (const int err = read_back_rate(fd, applied); err != 0) {
+  if (const int err = read_back_rate(fd, baud_, applied); err != 0) {
     ::close(fd);
     return err;
   }
