@@ -85,14 +85,24 @@ Status HandKinematics::build(const kinematics::ModelSpec& spec,
       d.mimic = js->has_mimic;
       driven_order.push_back(static_cast<int>(js - spec.joints.begin()));
     }
-    point.q_local = ChainModel::Config::Zero(point.model.dof());
-    if (point.model.dof() == 0) {
-      if (!kinematics::forward_kinematics(point.model, point.data, point.q_local)) {
-        return Status::error(context + ": forward kinematics of frame '" + frames[p] + "' failed");
-      }
-      point.fixed_position = point.data.tip_position;
+    point.revolute = true;
+    point.link_count = point.model.joint_count();
+    for (int i = 0; i < point.model.joint_count(); ++i) {
+      const ChainModel::Joint& joint = point.model.joint(i);
+      Link& link = point.links[static_cast<std::size_t>(i)];
+      link.rotation = joint.rotation;
+      link.translation = joint.translation;
+      link.multiplier = joint.multiplier;
+      link.offset = joint.offset;
+      link.global = point.global[static_cast<std::size_t>(joint.variable)];
+      link.prismatic = joint.prismatic;
+      point.revolute = point.revolute && !joint.prismatic;
     }
-    point.jacobian = ChainModel::Jacobian::Zero(6, point.model.dof());
+    point.tip_translation = point.model.tip_translation();
+    if (!pass(point, HandConfig::Zero(dof_))) {
+      return Status::error(context + ": forward kinematics of frame '" + frames[p] + "' failed");
+    }
+    point.fixed_position = point.position;
   }
   // Model-file order, so the expanded vector reads like the file.
   for (int a = 1; a < driven_count_; ++a) {
@@ -145,28 +155,136 @@ bool HandKinematics::evaluate(const HandConfig& q, Eigen::Vector3d* positions,
   return true;
 }
 
+bool HandKinematics::pass(Point& point, const HandConfig& q) const {
+  // The running frame as plain scalars (column-major rotation), so it stays in registers.
+  double r[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  double x = 0.0, y = 0.0, z = 0.0;
+  for (int i = 0; i < point.link_count; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Link& link = point.links[k];
+    const double* f = link.rotation.data();
+    const double* t = link.translation.data();
+    const double value = link.multiplier * q[link.global] + link.offset;
+    if (!std::isfinite(value)) return false;
+    x += r[0] * t[0] + r[3] * t[1] + r[6] * t[2];
+    y += r[1] * t[0] + r[4] * t[1] + r[7] * t[2];
+    z += r[2] * t[0] + r[5] * t[1] + r[8] * t[2];
+    double g[9];  // r times the fixed rotation
+    for (int c = 0; c < 3; ++c) {
+      g[3 * c + 0] = r[0] * f[3 * c] + r[3] * f[3 * c + 1] + r[6] * f[3 * c + 2];
+      g[3 * c + 1] = r[1] * f[3 * c] + r[4] * f[3 * c + 1] + r[7] * f[3 * c + 2];
+      g[3 * c + 2] = r[2] * f[3 * c] + r[5] * f[3 * c + 1] + r[8] * f[3 * c + 2];
+    }
+    point.origin[k] = Eigen::Vector3d(x, y, z);
+    point.axis[k] = Eigen::Vector3d(g[6], g[7], g[8]);
+    if (link.prismatic) {
+      x += value * g[6], y += value * g[7], z += value * g[8];
+      for (int e = 0; e < 9; ++e) r[e] = g[e];
+    } else {
+      double sine = 0.0, cosine = 1.0;
+      kinematics::fast_sincos(value, sine, cosine);
+      for (int e = 0; e < 3; ++e) {
+        r[e] = cosine * g[e] + sine * g[3 + e];
+        r[3 + e] = cosine * g[3 + e] - sine * g[e];
+        r[6 + e] = g[6 + e];
+      }
+    }
+  }
+  const double* t = point.tip_translation.data();
+  point.position = Eigen::Vector3d(x + r[0] * t[0] + r[3] * t[1] + r[6] * t[2],
+                                   y + r[1] * t[0] + r[4] * t[1] + r[7] * t[2],
+                                   z + r[2] * t[0] + r[5] * t[1] + r[8] * t[2]);
+  return true;
+}
+
 bool HandKinematics::evaluate_point(int p, const HandConfig& q, Eigen::Vector3d& position,
                                     PointJacobian* jacobian) {
   Point& point = points_[static_cast<std::size_t>(p)];
-  const int n = point.model.dof();
-  if (n == 0) {  // the palm: computed once in build()
+  if (point.link_count == 0) {  // the palm: computed once in build()
     position = point.fixed_position;
     if (jacobian != nullptr) jacobian->setZero(3, dof_);
     return true;
   }
-  for (int v = 0; v < n; ++v) point.q_local[v] = q[point.global[static_cast<std::size_t>(v)]];
-  if (jacobian == nullptr) {
-    if (!kinematics::forward_kinematics(point.model, point.data, point.q_local)) return false;
-  } else {
-    if (!kinematics::jacobian(point.model, point.data, point.q_local, point.jacobian)) {
-      return false;
-    }
+  if (!pass(point, q)) return false;
+  position = point.position;
+  if (jacobian != nullptr) {
     jacobian->setZero(3, dof_);
-    for (int v = 0; v < n; ++v) {
-      jacobian->col(point.global[static_cast<std::size_t>(v)]) += point.jacobian.col(v).head<3>();
+    for (int i = 0; i < point.link_count; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const Link& link = point.links[k];
+      if (link.prismatic) {
+        jacobian->col(link.global) += link.multiplier * point.axis[k];
+      } else {
+        jacobian->col(link.global) +=
+            link.multiplier * point.axis[k].cross(point.position - point.origin[k]);
+      }
     }
   }
-  position = point.data.tip_position;
+  return true;
+}
+
+bool HandKinematics::evaluate_point_along(int p, const HandConfig& q, int j,
+                                          Eigen::Vector3d& position, Eigen::Vector3d& first,
+                                          Eigen::Vector3d& second) {
+  Point& point = points_[static_cast<std::size_t>(p)];
+  first.setZero();
+  second.setZero();
+  if (point.link_count == 0) {
+    position = point.fixed_position;
+    return true;
+  }
+  if (!point.revolute || !pass(point, q)) return false;
+  position = point.position;
+  // d2p/dtheta_i dtheta_k = w_i x (w_k x (p - o_k)) for i before or equal to k.
+  std::array<Eigen::Vector3d, kMaxChainJoints> lever{};
+  for (int k = 0; k < point.link_count; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    const Link& link = point.links[kk];
+    if (link.global != j) continue;
+    lever[kk] = link.multiplier * point.axis[kk].cross(point.position - point.origin[kk]);
+    first += lever[kk];
+    for (int i = 0; i <= k; ++i) {
+      const auto ki = static_cast<std::size_t>(i);
+      const Link& before = point.links[ki];
+      if (before.global != j) continue;
+      const Eigen::Vector3d s = before.multiplier * point.axis[ki].cross(lever[kk]);
+      second += i == k ? s : 2.0 * s;
+    }
+  }
+  return true;
+}
+
+bool HandKinematics::add_curvature(int p, const Eigen::Vector3d& c,
+                                   const std::array<int, kMaxHandJoints>& local,
+                                   JointSquare& hessian) const {
+  const Point& point = points_[static_cast<std::size_t>(p)];
+  if (!point.revolute) return false;
+  const int count = point.link_count;
+  // c . (w_i x (w_k x (p - o_k))) = (c x w_i) . (w_k x (p - o_k)): one cross product per
+  // joint for each side, then a dot product per pair.
+  std::array<Eigen::Vector3d, kMaxChainJoints> left{};
+  std::array<Eigen::Vector3d, kMaxChainJoints> right{};
+  std::array<int, kMaxChainJoints> index{};
+  for (int i = 0; i < count; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Link& link = point.links[k];
+    index[k] = local[static_cast<std::size_t>(link.global)];
+    left[k] = link.multiplier * c.cross(point.axis[k]);
+    right[k] = link.multiplier * point.axis[k].cross(point.position - point.origin[k]);
+  }
+  for (int i = 0; i < count; ++i) {
+    const auto ki = static_cast<std::size_t>(i);
+    const int a = index[ki];
+    if (a < 0) continue;
+    for (int k = i; k < count; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      const int b = index[kk];
+      if (b < 0) continue;
+      const double s = left[ki].dot(right[kk]);
+      hessian(a, b) += s;
+      if (k != i) hessian(b, a) += s;
+    }
+  }
   return true;
 }
 

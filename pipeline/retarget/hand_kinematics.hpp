@@ -26,6 +26,8 @@ inline constexpr int kMaxHandAllJoints = 16;  // movable joints of the model, mi
 using HandConfig = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxHandJoints, 1>;
 using PointJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxHandJoints>;
 using FullConfig = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxHandAllJoints, 1>;
+using JointSquare =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxHandJoints, kMaxHandJoints>;
 
 // A movable joint of the model as the optimised joints drive it: value = multiplier *
 // q[leader] + offset (multiplier 1, offset 0 for the optimised joints themselves).
@@ -59,6 +61,18 @@ class HandKinematics {
   // The same for frame p alone (q is not checked here).
   bool evaluate_point(int p, const HandConfig& q, Eigen::Vector3d& position,
                       PointJacobian* jacobian);
+  // Frame p and its first and second derivatives along optimised joint j alone, for frames
+  // whose chains are revolute (false otherwise, or on a non-finite angle).
+  bool evaluate_point_along(int p, const HandConfig& q, int j, Eigen::Vector3d& position,
+                            Eigen::Vector3d& first, Eigen::Vector3d& second);
+  bool revolute(int p) const { return points_[static_cast<std::size_t>(p)].revolute; }
+  // Second derivatives of frame p at the q of the last evaluate_point(p) with a Jacobian:
+  // hessian(local[a], local[b]) += sum_k c_k d2 p_k / dq_a dq_b for the joints a, b with
+  // local[.] >= 0. For revolute joints i before (or equal to) k on the chain, d2p/dtheta_i
+  // dtheta_k = w_i x (w_k x (p - o_k)) (axes w, origins o); mimic joints enter with their
+  // multipliers. False (nothing added) when the chain has a prismatic joint.
+  bool add_curvature(int p, const Eigen::Vector3d& c, const std::array<int, kMaxHandJoints>& local,
+                     JointSquare& hessian) const;
   // Bit j set: optimised joint j moves frame p.
   std::uint32_t point_joints(int p) const { return points_[static_cast<std::size_t>(p)].mask; }
 
@@ -70,15 +84,32 @@ class HandKinematics {
 
  private:
   using ChainModel = kinematics::Model<kMaxChainJoints>;
+  // A movable joint of a chain: the constant transform before it, then its rotation about
+  // (or slide along) its z axis by multiplier * q[global] + offset.
+  struct Link {
+    Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+    double multiplier = 1.0;
+    double offset = 0.0;
+    int global = 0;
+    bool prismatic = false;
+  };
   struct Point {
     ChainModel model;
-    kinematics::Data<kMaxChainJoints> data;
-    ChainModel::Config q_local;
-    ChainModel::Jacobian jacobian;
     std::array<int, kMaxChainJoints> global{};  // local variable -> global joint index
+    int link_count = 0;
+    std::array<Link, kMaxChainJoints> links{};
+    Eigen::Vector3d tip_translation = Eigen::Vector3d::Zero();
+    // After the last pass: every joint's axis and origin, and the frame, in the root frame.
+    std::array<Eigen::Vector3d, kMaxChainJoints> axis{};
+    std::array<Eigen::Vector3d, kMaxChainJoints> origin{};
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
     std::uint32_t mask = 0;
+    bool revolute = true;  // every movable joint of the chain is revolute
     Eigen::Vector3d fixed_position = Eigen::Vector3d::Zero();  // frames no joint moves
   };
+  // One pass down the chain of frame p at q: the frame, every joint's axis and origin.
+  bool pass(Point& point, const HandConfig& q) const;
   std::array<Point, kMaxHandPoints> points_{};
   std::array<std::string, kMaxHandJoints> joint_names_{};
   std::array<DrivenJoint, kMaxHandAllJoints> driven_{};

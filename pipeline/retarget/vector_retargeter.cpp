@@ -11,8 +11,8 @@ namespace ace::retarget {
 
 namespace {
 
-using Square =
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxHandJoints, kMaxHandJoints>;
+using Square = JointSquare;
+using BlockJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxHandJoints>;
 
 HandConfig clipped(const HandConfig& q, const HandConfig& lower, const HandConfig& upper) {
   return q.cwiseMax(lower).cwiseMin(upper);
@@ -106,6 +106,8 @@ Status VectorRetargeter::configure(const kinematics::ModelSpec& spec,
   config_ = config;
   build_blocks();
   for (PointJacobian& j : point_jacobians_) j.setZero(3, dof());
+  for (Eigen::Vector3d& v : along_first_) v.setZero();
+  for (Eigen::Vector3d& v : along_second_) v.setZero();
   if (!kinematics_.evaluate(0.5 * (lower() + upper()), positions_.data(),
                             point_jacobians_.data())) {
     return Status::error(context + ": forward kinematics failed at mid-range");
@@ -195,12 +197,54 @@ bool VectorRetargeter::evaluate_block(const Block& b, const HandConfig& q, const
       return false;
     }
   }
+  const int m = b.joint_count;
+  const double delta = config_.huber_delta;
+  const double lambda2 = 2.0 * config_.smoothness;
   t.value = 0.0;
-  for (int i = 0; i < b.term_count; ++i) term(b.terms[static_cast<std::size_t>(i)], true, t);
-  for (int a = 0; a < b.joint_count; ++a) {
+  t.gradient.setZero(m);
+  t.gauss_newton.setZero(m, m);
+  t.newton.setZero(m, m);
+  t.exact = true;
+  BlockJacobian jac(3, m);
+  for (int i = 0; i < b.term_count; ++i) {
+    const auto k = static_cast<std::size_t>(b.terms[static_cast<std::size_t>(i)]);
+    const int o = origin_point_[k];
+    const int p = task_point_[k];
+    const bool origin_moves = kinematics_.point_joints(o) != 0;
+    const Eigen::Vector3d r = positions_[static_cast<std::size_t>(p)] -
+                              positions_[static_cast<std::size_t>(o)] - targets_[k];
+    for (int a = 0; a < m; ++a) {
+      const int j = b.joints[static_cast<std::size_t>(a)];
+      jac.col(a) = point_jacobians_[static_cast<std::size_t>(p)].col(j);
+      if (origin_moves) jac.col(a) -= point_jacobians_[static_cast<std::size_t>(o)].col(j);
+    }
+    const double d = r.norm();
+    const double w = weights_[k] / term_count_;
+    // h'(d)/d: the weight of the reweighted Gauss-Newton model and of the curvature terms.
+    double weight = w / delta;
+    if (d < delta) {
+      t.value += w * (0.5 * d * d / delta);
+    } else {
+      t.value += w * (d - 0.5 * delta);
+      weight = w / d;
+      // The linear part has no curvature along the residual: -(w/d) (J^T u)(J^T u)^T.
+      const HandConfig along = jac.transpose() * (r / d);
+      t.newton.noalias() -= weight * along * along.transpose();
+    }
+    t.gradient.noalias() += weight * (jac.transpose() * r);
+    t.gauss_newton.noalias() += weight * (jac.transpose() * jac);
+    // The second derivatives of the vector, weighted by the residual: sum_k r_k d2 r_k.
+    const Eigen::Vector3d c = weight * r;
+    t.exact = t.exact && kinematics_.add_curvature(p, c, b.local, t.newton);
+    if (origin_moves) t.exact = t.exact && kinematics_.add_curvature(o, -c, b.local, t.newton);
+  }
+  for (int a = 0; a < m; ++a) {
     const int j = b.joints[static_cast<std::size_t>(a)];
     t.value += config_.smoothness * (q[j] - q_prev[j]) * (q[j] - q_prev[j]);
+    t.gradient[a] += lambda2 * (q[j] - q_prev[j]);
+    t.gauss_newton(a, a) += lambda2;
   }
+  t.newton += t.gauss_newton;
   return true;
 }
 
@@ -243,6 +287,10 @@ void VectorRetargeter::build_blocks() {
       joints |= 1u << j;
     }
     if (b.joint_count == 0) continue;
+    b.local.fill(-1);
+    for (int a = 0; a < b.joint_count; ++a) {
+      b.local[static_cast<std::size_t>(b.joints[static_cast<std::size_t>(a)])] = a;
+    }
     std::uint32_t points = 0;
     for (int i = 0; i < term_count_; ++i) {
       if ((mask_of(i) & joints) == 0) continue;
@@ -255,6 +303,10 @@ void VectorRetargeter::build_blocks() {
       if ((points & (1u << p)) && kinematics_.point_joints(p) != 0) {
         b.points[static_cast<std::size_t>(b.point_count++)] = p;
       }
+    }
+    b.single = b.joint_count == 1;
+    for (int i = 0; i < b.point_count; ++i) {
+      b.single = b.single && kinematics_.revolute(b.points[static_cast<std::size_t>(i)]);
     }
     blocks_[static_cast<std::size_t>(block_count_++)] = b;
   }
@@ -293,7 +345,12 @@ bool VectorRetargeter::solve(const HandConfig& q_start, const HandConfig& q_prev
   StopReason worst = StopReason::kConverged;
   for (int i = 0; i < block_count_; ++i) {
     double value = 0.0;
-    solve_block(blocks_[static_cast<std::size_t>(i)], q, q_prev, deadline, i == 0, value);
+    const Block& b = blocks_[static_cast<std::size_t>(i)];
+    if (b.single) {
+      solve_single(b, q, q_prev, deadline, i == 0, value);
+    } else {
+      solve_block(b, q, q_prev, deadline, i == 0, value);
+    }
     if (stats_.stop == StopReason::kInvalidInput) {
       return false;
     }
@@ -340,7 +397,6 @@ void VectorRetargeter::solve_block(const Block& b, HandConfig& q, const HandConf
                                    Nanos deadline, bool first, double& value) {
   const HandConfig& lo = lower();
   const HandConfig& hi = upper();
-  const double lambda2 = 2.0 * config_.smoothness;
   const int m = b.joint_count;
   int current = 0;
   int iterations = 0;
@@ -354,12 +410,8 @@ void VectorRetargeter::solve_block(const Block& b, HandConfig& q, const HandConf
     stats_.stop = StopReason::kTimeCap;
     return;
   }
-  double damping = -1.0;  // set from the first Hessian's scale
   StopReason stop = StopReason::kIterationCap;
 
-  // Block-local gradient and Gauss-Newton Hessian (index a = block joint a).
-  HandConfig gradient(m);
-  Square hessian(m, m);
   Square reduced;
   Square work;
   HandConfig reduced_rhs;
@@ -370,66 +422,61 @@ void VectorRetargeter::solve_block(const Block& b, HandConfig& q, const HandConf
 
   while (iterations < config_.max_iterations) {
     const Terms& t = terms_[static_cast<std::size_t>(current)];
-    for (int a = 0; a < m; ++a) {
-      const int ja = b.joints[static_cast<std::size_t>(a)];
-      gradient[a] = lambda2 * (q[ja] - q_prev[ja]);
-      for (int c = 0; c < m; ++c) hessian(a, c) = a == c ? lambda2 : 0.0;
-    }
-    for (int i = 0; i < b.term_count; ++i) {
-      const auto k = static_cast<std::size_t>(b.terms[static_cast<std::size_t>(i)]);
-      const double w = t.weight[k];
-      const PointJacobian& jac = t.jacobian[k];
-      for (int a = 0; a < m; ++a) {
-        const auto ca = jac.col(b.joints[static_cast<std::size_t>(a)]);
-        gradient[a] += w * ca.dot(t.residual[k]);
-        for (int c = 0; c <= a; ++c) {
-          hessian(a, c) += w * ca.dot(jac.col(b.joints[static_cast<std::size_t>(c)]));
-        }
-      }
-    }
-    for (int a = 0; a < m; ++a) {
-      for (int c = 0; c < a; ++c) hessian(c, a) = hessian(a, c);
-    }
     // Joints on a bound with the gradient pushing outward stay there this iteration.
     int free_count = 0;
     double projected = 0.0;
     for (int a = 0; a < m; ++a) {
       const int j = b.joints[static_cast<std::size_t>(a)];
-      const bool at_lower = q[j] <= lo[j] && gradient[a] > 0.0;
-      const bool at_upper = q[j] >= hi[j] && gradient[a] < 0.0;
+      const bool at_lower = q[j] <= lo[j] && t.gradient[a] > 0.0;
+      const bool at_upper = q[j] >= hi[j] && t.gradient[a] < 0.0;
       if (at_lower || at_upper) continue;
       free_index[static_cast<std::size_t>(free_count++)] = a;
-      projected = std::max(projected, std::abs(gradient[a]));
+      projected = std::max(projected, std::abs(t.gradient[a]));
     }
     if (free_count == 0 || projected < config_.gradient_tolerance) {
       stop = StopReason::kConverged;
       break;
     }
-    if (damping < 0.0) damping = 1e-4 * hessian.diagonal().maxCoeff();
-
-    reduced.resize(free_count, free_count);
+    // Newton's model where the exact Hessian is positive definite on the free joints,
+    // otherwise, and after a rejected Newton step, the Gauss-Newton model (positive definite
+    // through the smoothness term; it majorises the Huber terms' linear parts).
     reduced_rhs.resize(free_count);
+    reduced.resize(free_count, free_count);
     for (int a = 0; a < free_count; ++a) {
-      const int ia = free_index[static_cast<std::size_t>(a)];
-      reduced_rhs[a] = -gradient[ia];
-      for (int c = 0; c < free_count; ++c) {
-        reduced(a, c) = hessian(ia, free_index[static_cast<std::size_t>(c)]);
-      }
+      reduced_rhs[a] = -t.gradient[free_index[static_cast<std::size_t>(a)]];
     }
-    // Newton decrement of the Gauss-Newton model: what a full step could still win.
-    if (solve_damped(reduced, 0.0, reduced_rhs, llt, work, step) &&
-        0.5 * step.dot(reduced_rhs) < config_.value_tolerance) {
+    auto load = [&](const Square& h) {
+      for (int a = 0; a < free_count; ++a) {
+        const int ia = free_index[static_cast<std::size_t>(a)];
+        for (int c = 0; c < free_count; ++c) {
+          reduced(a, c) = h(ia, free_index[static_cast<std::size_t>(c)]);
+        }
+      }
+    };
+    bool newton = t.exact;
+    if (newton) load(t.newton);
+    if (!newton || !solve_damped(reduced, 0.0, reduced_rhs, llt, work, step)) {
+      newton = false;
+      load(t.gauss_newton);
+      if (!solve_damped(reduced, 0.0, reduced_rhs, llt, work, step)) break;  // not reached
+    }
+    // Newton decrement: what the full step is predicted to win.
+    if (0.5 * step.dot(reduced_rhs) < config_.value_tolerance) {
       stop = StopReason::kConverged;
       break;
     }
+    double damping = 0.0;  // the undamped step first; damping only after a rejected step
     bool accepted = false;
     bool done = false;
+    bool timed_out = false;
+    bool fresh = true;  // step holds the solve for the current model and damping
     while (iterations < config_.max_iterations) {
       ++iterations;
-      if (!solve_damped(reduced, damping, reduced_rhs, llt, work, step)) {
-        damping = std::max(10.0 * damping, 1e-12);
+      if (!fresh && !solve_damped(reduced, damping, reduced_rhs, llt, work, step)) {
+        damping *= 10.0;
         continue;
       }
+      fresh = false;
       trial = q;
       double moved = 0.0;
       for (int a = 0; a < free_count; ++a) {
@@ -449,21 +496,148 @@ void VectorRetargeter::solve_block(const Block& b, HandConfig& q, const HandConf
         done = t.value - next.value < config_.value_tolerance;
         q = trial;
         current = 1 - current;
-        damping = std::max(damping * (1.0 / 3.0), 1e-12);
         if (done) stop = StopReason::kConverged;
         break;
       }
-      damping *= 4.0;
-      if (out_of_time(deadline)) break;
+      if (newton) {  // Newton's model was wrong here: the Gauss-Newton model next
+        newton = false;
+        load(t.gauss_newton);
+      } else {
+        damping = damping == 0.0 ? reduced.diagonal().maxCoeff() : 4.0 * damping;
+      }
+      if (out_of_time(deadline)) {
+        timed_out = true;
+        break;
+      }
     }
     if (done) break;
     if (!accepted && iterations >= config_.max_iterations) break;
-    if (out_of_time(deadline)) {
+    if (timed_out || (accepted && out_of_time(deadline))) {
       stop = StopReason::kTimeCap;
       break;
     }
   }
   value = terms_[static_cast<std::size_t>(current)].value;
+  stats_.stop = stop;
+  stats_.iterations = std::max(stats_.iterations, iterations);
+}
+
+bool VectorRetargeter::evaluate_single(const Block& b, HandConfig& q, const HandConfig& q_prev,
+                                       Scalar& s) {
+  const int j = b.joints[0];
+  for (int i = 0; i < b.point_count; ++i) {
+    const auto p = static_cast<std::size_t>(b.points[static_cast<std::size_t>(i)]);
+    if (!kinematics_.evaluate_point_along(static_cast<int>(p), q, j, positions_[p], along_first_[p],
+                                          along_second_[p])) {
+      return false;
+    }
+  }
+  const double delta = config_.huber_delta;
+  const double lambda2 = 2.0 * config_.smoothness;
+  const double offset = q[j] - q_prev[j];
+  s.value = config_.smoothness * offset * offset;
+  s.gradient = lambda2 * offset;
+  s.gauss_newton = lambda2;
+  s.newton = lambda2;
+  for (int i = 0; i < b.term_count; ++i) {
+    const auto k = static_cast<std::size_t>(b.terms[static_cast<std::size_t>(i)]);
+    const auto o = static_cast<std::size_t>(origin_point_[k]);
+    const auto p = static_cast<std::size_t>(task_point_[k]);
+    const Eigen::Vector3d r = positions_[p] - positions_[o] - targets_[k];
+    const Eigen::Vector3d dr = along_first_[p] - along_first_[o];
+    const Eigen::Vector3d ddr = along_second_[p] - along_second_[o];
+    const double d = r.norm();
+    const double w = weights_[k] / term_count_;
+    const double rdr = r.dot(dr);
+    const double drdr = dr.squaredNorm();
+    double weight = w / delta;
+    double curvature = drdr;
+    if (d < delta) {
+      s.value += w * (0.5 * d * d / delta);
+    } else {
+      s.value += w * (d - 0.5 * delta);
+      weight = w / d;
+      curvature -= rdr * rdr / (d * d);  // no curvature along the residual
+    }
+    s.gradient += weight * rdr;
+    s.gauss_newton += weight * drdr;
+    s.newton += weight * (curvature + r.dot(ddr));
+  }
+  return true;
+}
+
+void VectorRetargeter::solve_single(const Block& b, HandConfig& q, const HandConfig& q_prev,
+                                    Nanos deadline, bool first, double& value) {
+  // The scalar form of solve_block: the same models, tests and stops.
+  const int j = b.joints[0];
+  const double lo = lower()[j];
+  const double hi = upper()[j];
+  int iterations = 0;
+  Scalar now;
+  if (!evaluate_single(b, q, q_prev, now)) {
+    stats_.stop = StopReason::kInvalidInput;
+    return;
+  }
+  ++stats_.evaluations;
+  if (!first && out_of_time(deadline)) {
+    value = now.value;
+    stats_.stop = StopReason::kTimeCap;
+    return;
+  }
+  StopReason stop = StopReason::kIterationCap;
+  while (iterations < config_.max_iterations) {
+    const double g = now.gradient;
+    const double x = q[j];
+    if ((x <= lo && g > 0.0) || (x >= hi && g < 0.0) || std::abs(g) < config_.gradient_tolerance) {
+      stop = StopReason::kConverged;
+      break;
+    }
+    double h = now.newton > 0.0 ? now.newton : now.gauss_newton;
+    if (0.5 * g * g / h < config_.value_tolerance) {  // Newton decrement
+      stop = StopReason::kConverged;
+      break;
+    }
+    double damping = 0.0;
+    bool accepted = false;
+    bool done = false;
+    bool timed_out = false;
+    while (iterations < config_.max_iterations) {
+      ++iterations;
+      const double trial = std::clamp(x - g / (h + damping), lo, hi);
+      if (std::abs(trial - x) < config_.step_tolerance) {
+        stop = StopReason::kConverged;
+        done = true;
+        break;
+      }
+      Scalar next;
+      q[j] = trial;
+      ++stats_.evaluations;
+      if (evaluate_single(b, q, q_prev, next) && next.value < now.value) {
+        accepted = true;
+        done = now.value - next.value < config_.value_tolerance;
+        now = next;
+        if (done) stop = StopReason::kConverged;
+        break;
+      }
+      q[j] = x;
+      if (h != now.gauss_newton) {  // Newton's model was wrong here: Gauss-Newton next
+        h = now.gauss_newton;
+      } else {
+        damping = damping == 0.0 ? h : 4.0 * damping;
+      }
+      if (out_of_time(deadline)) {
+        timed_out = true;
+        break;
+      }
+    }
+    if (done) break;
+    if (!accepted && iterations >= config_.max_iterations) break;
+    if (timed_out || (accepted && out_of_time(deadline))) {
+      stop = StopReason::kTimeCap;
+      break;
+    }
+  }
+  value = now.value;
   stats_.stop = stop;
   stats_.iterations = std::max(stats_.iterations, iterations);
 }

@@ -97,17 +97,36 @@ class VectorRetargeter {
     std::array<double, kMaxVectors> weight{};  // w_i h'(d)/d / N: the reweighted GN weight
     std::array<PointJacobian, kMaxVectors> jacobian{};
     double value = 0.0;
+    // Block-local derivatives of the block's part of E, from evaluate_block (index a = block
+    // joint a): the gradient, the Gauss-Newton model (positive definite) and the exact
+    // Hessian (when every chain is revolute).
+    HandConfig gradient;
+    JointSquare gauss_newton;
+    JointSquare newton;
+    bool exact = false;
   };
   bool evaluate(const HandConfig& q, const HandConfig& q_prev, bool with_jacobian, Terms& t);
   // Joints that share terms, the terms and the frames they need.
   struct Block {
     int joint_count = 0;
     std::array<int, kMaxHandJoints> joints{};
+    std::array<int, kMaxHandJoints> local{};  // optimised joint -> block index, or -1
     int term_count = 0;
     std::array<int, kMaxVectors> terms{};
     int point_count = 0;
     std::array<int, kMaxHandPoints> points{};
+    bool single = false;  // one joint, revolute chains: the scalar path
   };
+  // The block's part of E and its first and second derivatives along its only joint.
+  struct Scalar {
+    double value = 0.0;
+    double gradient = 0.0;
+    double gauss_newton = 0.0;  // the reweighted Gauss-Newton model, > 0 with smoothness
+    double newton = 0.0;        // the exact second derivative
+  };
+  bool evaluate_single(const Block& b, HandConfig& q, const HandConfig& q_prev, Scalar& s);
+  void solve_single(const Block& b, HandConfig& q, const HandConfig& q_prev, Nanos deadline,
+                    bool first, double& value);
   void build_blocks();
   // The block's part of E (its terms, its joints' smoothness) into t.value.
   bool evaluate_block(const Block& b, const HandConfig& q, const HandConfig& q_prev, Terms& t);
@@ -133,6 +152,8 @@ class VectorRetargeter {
   std::array<bool, kMaxVectors> pinched_{};
   std::array<Eigen::Vector3d, kMaxHandPoints> positions_{};
   std::array<PointJacobian, kMaxHandPoints> point_jacobians_{};
+  std::array<Eigen::Vector3d, kMaxHandPoints> along_first_{};  // zero for fixed frames
+  std::array<Eigen::Vector3d, kMaxHandPoints> along_second_{};
   std::array<Terms, 2> terms_{};
   std::array<Block, kMaxHandJoints> blocks_{};
   int block_count_ = 0;
