@@ -59,6 +59,10 @@ struct RetargetConfig {
   // Stop when a step lowers (or the Gauss-Newton model predicts it would lower) E by less than
   // this: on a 1 cm residual of a five-vector hand, 1e-8 is a change of about 0.1 um.
   double value_tolerance = 1e-8;
+  // Below this Newton decrement (exact model only) the last Newton step is taken without
+  // evaluating E there: the model's error is third order in a step this small. 0: always
+  // verify.
+  double trusted_decrease = 1e-4;
 };
 
 RetargetConfig ability_hand_config(Side side);

@@ -461,7 +461,25 @@ void VectorRetargeter::solve_block(const Block& b, HandConfig& q, const HandConf
       if (!solve_damped(reduced, 0.0, reduced_rhs, llt, work, step)) break;  // not reached
     }
     // Newton decrement: what the full step is predicted to win.
-    if (0.5 * step.dot(reduced_rhs) < config_.value_tolerance) {
+    const double decrement = 0.5 * step.dot(reduced_rhs);
+    if (decrement < config_.value_tolerance) {
+      stop = StopReason::kConverged;
+      break;
+    }
+    if (newton && decrement < config_.trusted_decrease) {
+      // The exact model's error is third order in this small step: take it unverified.
+      trial = q;
+      for (int a = 0; a < free_count; ++a) {
+        const int j = b.joints[static_cast<std::size_t>(free_index[static_cast<std::size_t>(a)])];
+        trial[j] = std::clamp(q[j] + step[a], lo[j], hi[j]);
+        step[a] = trial[j] - q[j];
+      }
+      const double predicted = step.dot(reduced_rhs) - 0.5 * step.dot(reduced * step);
+      if (predicted > 0.0) {
+        q = trial;
+        terms_[static_cast<std::size_t>(current)].value -= predicted;
+        ++iterations;
+      }
       stop = StopReason::kConverged;
       break;
     }
@@ -593,7 +611,21 @@ void VectorRetargeter::solve_single(const Block& b, HandConfig& q, const HandCon
       break;
     }
     double h = now.newton > 0.0 ? now.newton : now.gauss_newton;
-    if (0.5 * g * g / h < config_.value_tolerance) {  // Newton decrement
+    const double decrement = 0.5 * g * g / h;  // Newton decrement
+    if (decrement < config_.value_tolerance) {
+      stop = StopReason::kConverged;
+      break;
+    }
+    if (h == now.newton && decrement < config_.trusted_decrease) {
+      // The exact model's error is third order in this small step: take it unverified.
+      const double trial = std::clamp(x - g / h, lo, hi);
+      const double s = trial - x;
+      const double predicted = -(g * s + 0.5 * h * s * s);
+      if (predicted > 0.0) {
+        q[j] = trial;
+        now.value -= predicted;
+        ++iterations;
+      }
       stop = StopReason::kConverged;
       break;
     }

@@ -169,7 +169,8 @@ int run(const std::string& bench, RetargetConfig config, const std::vector<Keypo
       r.solve(anchor, anchor, q);
       const double t1 = now_us();
       ours_us.push_back(t1 - t0);
-      const double ours_value = r.last_stats().objective;
+      // Both values from the same function, at each solver's result.
+      const double ours_value = r.objective(q, anchor, nullptr);
 
       problem.anchor = anchor;
       problem.evaluations = 0;

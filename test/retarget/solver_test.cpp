@@ -28,7 +28,8 @@ RetargetConfig exact_config(Hand h) {
   c.smoothness = 0.0;
   c.max_iterations = 200;
   c.value_tolerance = 1e-15;
-  c.time_budget_us = 1e6;  // no time cap in these tests: the machine may be loaded
+  c.trusted_decrease = 0.0;  // every step verified: these tests check the optimum itself
+  c.time_budget_us = 1e6;    // no time cap in these tests: the machine may be loaded
   return c;
 }
 
@@ -172,6 +173,38 @@ TEST(Solver, WarmStartFromThePreviousFrame) {
   CHECK_EQUAL(cold, r->last_stats().iterations);
 }
 
+TEST(Solver, NearTheOptimumOneUnverifiedNewtonStepPerBlock) {
+  // Keypoints from the robot's own FK, no smoothness: the optimum is the configuration that
+  // made them, with E = 0. From 3 mrad away the Newton decrement is below trusted_decrease, so
+  // every block evaluates once and takes one Newton step, whose error is quadratic in the
+  // start's.
+  std::mt19937 rng(5);
+  for (Hand h : kAllHands) {
+    RetargetConfig c = hand_config(h);
+    c.smoothness = 0.0;
+    c.trusted_decrease = 1e-5;
+    c.time_budget_us = 1e6;
+    auto r = make_retargeter(c);
+    auto k = tip_kinematics(c);
+    for (int n = 0; n < 10; ++n) {
+      const HandConfig truth = random_inside(*r, rng, 0.05);
+      HandConfig start = truth;
+      for (int j = 0; j < r->dof(); ++j) start[j] += (j + n) % 2 == 0 ? 3e-3 : -3e-3;
+      CHECK_TRUE(r->set_targets(keypoints_at(*k, truth, c.scale)));
+      const double e0 = r->objective(start, start, nullptr);
+      HandConfig q;
+      CHECK_TRUE(r->solve(start, start, q));
+      CHECK_EQUAL(r->block_count(), r->last_stats().evaluations);
+      CHECK_TRUE(r->last_stats().stop == StopReason::kConverged);
+      CHECK_TRUE((q - truth).cwiseAbs().maxCoeff() < 2e-4);
+      const double e = r->objective(q, start, nullptr);
+      CHECK_TRUE(e < 1e-3 * e0);
+      // The reported value is the model's prediction: right to third order.
+      CHECK_TRUE(std::abs(r->last_stats().objective - e) < 1e-2 * e0);
+    }
+  }
+}
+
 TEST(Solver, TimeCapStopsEarlyWithAFeasibleBetterIterate) {
   RetargetConfig c = hand_config(Hand::kInspireLeft);
   c.time_budget_us = 1e-3;
@@ -193,6 +226,7 @@ TEST(Solver, TimeCapStopsEarlyWithAFeasibleBetterIterate) {
 TEST(Solver, IterationCapIsHonoured) {
   RetargetConfig c = hand_config(Hand::kAbilityRight);
   c.max_iterations = 3;
+  c.trusted_decrease = 0.0;
   c.time_budget_us = 1e6;
   auto r = make_retargeter(c);
   auto k = tip_kinematics(c);
