@@ -166,14 +166,19 @@ bool HandKinematics::pass(Point& point, const HandConfig& q) const {
     const double* t = link.translation.data();
     const double value = link.multiplier * q[link.global] + link.offset;
     if (!std::isfinite(value)) return false;
-    x += r[0] * t[0] + r[3] * t[1] + r[6] * t[2];
-    y += r[1] * t[0] + r[4] * t[1] + r[7] * t[2];
-    z += r[2] * t[0] + r[5] * t[1] + r[8] * t[2];
-    double g[9];  // r times the fixed rotation
-    for (int c = 0; c < 3; ++c) {
-      g[3 * c + 0] = r[0] * f[3 * c] + r[3] * f[3 * c + 1] + r[6] * f[3 * c + 2];
-      g[3 * c + 1] = r[1] * f[3 * c] + r[4] * f[3 * c + 1] + r[7] * f[3 * c + 2];
-      g[3 * c + 2] = r[2] * f[3 * c] + r[5] * f[3 * c + 1] + r[8] * f[3 * c + 2];
+    double g[9];   // r times the fixed rotation
+    if (i == 0) {  // r is the identity
+      x = t[0], y = t[1], z = t[2];
+      for (int e = 0; e < 9; ++e) g[e] = f[e];
+    } else {
+      x += r[0] * t[0] + r[3] * t[1] + r[6] * t[2];
+      y += r[1] * t[0] + r[4] * t[1] + r[7] * t[2];
+      z += r[2] * t[0] + r[5] * t[1] + r[8] * t[2];
+      for (int c = 0; c < 3; ++c) {
+        g[3 * c + 0] = r[0] * f[3 * c] + r[3] * f[3 * c + 1] + r[6] * f[3 * c + 2];
+        g[3 * c + 1] = r[1] * f[3 * c] + r[4] * f[3 * c + 1] + r[7] * f[3 * c + 2];
+        g[3 * c + 2] = r[2] * f[3 * c] + r[5] * f[3 * c + 1] + r[8] * f[3 * c + 2];
+      }
     }
     point.origin[k] = Eigen::Vector3d(x, y, z);
     point.axis[k] = Eigen::Vector3d(g[6], g[7], g[8]);
