@@ -136,7 +136,7 @@ class VectorRetargeter {
                    bool first, double& value);
   // Reading the clock costs about as much as a block iteration, so it is read every
   // kClockEvery calls: the time cap is overrun by at most that many block iterations.
-  static constexpr int kClockEvery = 4;
+  static constexpr int kClockEvery = 8;
   bool out_of_time(Nanos deadline);
 
   RetargetConfig config_;

@@ -218,7 +218,7 @@ TEST(Solver, TimeCapStopsEarlyWithAFeasibleBetterIterate) {
   HandConfig q;
   CHECK_TRUE(r->solve(start, start, q));
   CHECK_TRUE(r->last_stats().stop == StopReason::kTimeCap);
-  CHECK_TRUE(r->last_stats().iterations <= 4);  // the clock is read every 4 iterations
+  CHECK_TRUE(r->last_stats().iterations <= 8);  // the clock is read every 8 iterations
   CHECK_TRUE(r->last_stats().objective <= e0);
   for (int j = 0; j < r->dof(); ++j) CHECK_TRUE(q[j] >= r->lower()[j] && q[j] <= r->upper()[j]);
 }
