@@ -12,13 +12,15 @@
 // kinematics. With pinch terms on, N also counts one finger-to-thumb vector per pinch pair
 // whose target and weight switch to a pinch (DexPilot) while the operator pinches.
 //
-// Solver: projected Levenberg-Marquardt on the Huber terms' reweighted Gauss-Newton model
-// (weights h'(d)/d, which majorise the Huber loss), with the bound-active joints frozen per
-// iteration, steps clipped to the box and accepted only on decrease. E is a sum over blocks of
-// joints that share no term (the smoothness term and the box are per joint), so configure()
-// splits the joints into those blocks (one per finger for palm-to-tip vectors; pinch terms tie
-// the thumb to the fingers) and each block is minimised on its own, evaluating only its own
-// chains: a finger that has converged costs nothing more. Iteration and time caps; everything
+// Solver: projected Newton with the exact Hessian (analytic second derivatives of the chains)
+// where it is positive definite, else the Huber terms' reweighted Gauss-Newton model (weights
+// h'(d)/d, which majorise the Huber loss), with the bound-active joints frozen per iteration,
+// steps clipped to the box and accepted only on decrease; below a small Newton decrement the
+// last Newton step is taken unverified. E is a sum over blocks of joints that share no term
+// (the smoothness term and the box are per joint), so configure() splits the joints into those
+// blocks (one per finger for palm-to-tip vectors; pinch terms tie the thumb to the fingers) and
+// each block is minimised on its own, evaluating only its own chains: a finger that has
+// converged costs nothing more. Iteration and time caps; everything
 // after configure() is allocation-free.
 
 #include "firmware_like/clock.hpp"
@@ -134,7 +136,7 @@ class VectorRetargeter {
   // Minimises the block's part of E in place (only the block's joints of q change).
   void solve_block(const Block& b, HandConfig& q, const HandConfig& q_prev, Nanos deadline,
                    bool first, double& value);
-  // Reading the clock costs about as much as a block iteration, so it is read every
+  // Reading the clock costs about a third of a block evaluation, so it is read every
   // kClockEvery calls: the time cap is overrun by at most that many block iterations.
   static constexpr int kClockEvery = 8;
   bool out_of_time(Nanos deadline);

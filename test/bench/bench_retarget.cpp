@@ -12,7 +12,8 @@
 //
 // Per frame both solvers start from our previous solution, which is also the smoothness
 // anchor of both, so they solve identical problems. NLopt stops on ftol_abs = 1e-6 as in the
-// reference; ours on the preset's tolerances and iteration cap, with a 1 ms time cap.
+// reference; ours on the preset's tolerances (docs/retargeting.md, Stop) and iteration cap,
+// with a 1 ms time cap. Both results are scored with the same objective() call.
 
 #include "pipeline/kinematics/model_yaml.hpp"
 #include "pipeline/retarget/vector_retargeter.hpp"
