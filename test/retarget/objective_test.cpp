@@ -149,6 +149,50 @@ TEST(Objective, PointJacobiansMatchFiniteDifferencesIncludingMimics) {
   }
 }
 
+TEST(Objective, SecondDerivativesMatchFiniteDifferencesOfTheJacobians) {
+  // The Newton model's chain curvature: d2p/dq_a dq_b, by evaluate_point_along (a = b) and
+  // add_curvature (weighted by c, every pair), against central differences of the Jacobians.
+  std::mt19937 rng(6);
+  std::array<int, kMaxHandJoints> all{};
+  for (int j = 0; j < kMaxHandJoints; ++j) all[static_cast<std::size_t>(j)] = j;
+  for (Hand h : kAllHands) {
+    auto k = tip_kinematics(hand_config(h));
+    for (int n = 0; n < 10; ++n) {
+      HandConfig q(6);
+      for (int j = 0; j < 6; ++j) {
+        q[j] = std::uniform_real_distribution<double>(k->lower()[j], k->upper()[j])(rng);
+      }
+      const Eigen::Vector3d c = Eigen::Vector3d::Random();
+      for (int f = 0; f < k->point_count(); ++f) {
+        Eigen::Vector3d p;
+        PointJacobian jac;
+        CHECK_TRUE(k->evaluate_point(f, q, p, &jac));
+        JointSquare curvature = JointSquare::Zero(6, 6);
+        CHECK_TRUE(k->add_curvature(f, c, all, curvature));
+        for (int a = 0; a < 6; ++a) {
+          const double step = 1e-6;
+          HandConfig up = q, down = q;
+          up[a] += step;
+          down[a] -= step;
+          Eigen::Vector3d pu, pd;
+          PointJacobian ju, jd;
+          CHECK_TRUE(k->evaluate_point(f, up, pu, &ju));
+          CHECK_TRUE(k->evaluate_point(f, down, pd, &jd));
+          const PointJacobian fd = (ju - jd) / (2 * step);  // column b: d2p / dq_a dq_b
+          for (int b = 0; b < 6; ++b) {
+            CHECK_TRUE(std::abs(curvature(a, b) - c.dot(fd.col(b))) < 1e-7);
+          }
+          Eigen::Vector3d position, first, second;
+          CHECK_TRUE(k->evaluate_point_along(f, q, a, position, first, second));
+          CHECK_TRUE((position - p).norm() < 1e-15);
+          CHECK_TRUE((first - jac.col(a)).norm() < 1e-15);
+          CHECK_TRUE((second - fd.col(a)).norm() < 1e-7);
+        }
+      }
+    }
+  }
+}
+
 TEST(Objective, InvalidConfigurationGivesNaN) {
   auto r = make_retargeter(hand_config(Hand::kAbilityRight));
   HandConfig q = HandConfig::Zero(6);
