@@ -12,6 +12,10 @@ namespace ace::retarget {
 namespace {
 
 using Square = JointSquare;
+
+// [rad] An unverified Newton step must also be short: a small decrement on a flat model can
+// still mean a long step, where the third-order error bound says nothing.
+constexpr double kTrustedStep = 0.05;
 using BlockJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxHandJoints>;
 
 HandConfig clipped(const HandConfig& q, const HandConfig& lower, const HandConfig& upper) {
@@ -466,7 +470,8 @@ void VectorRetargeter::solve_block(const Block& b, HandConfig& q, const HandConf
       stop = StopReason::kConverged;
       break;
     }
-    if (newton && decrement < config_.trusted_decrease) {
+    if (newton && decrement < config_.trusted_decrease &&
+        step.cwiseAbs().maxCoeff() < kTrustedStep) {
       // The exact model's error is third order in this small step: take it unverified.
       trial = q;
       for (int a = 0; a < free_count; ++a) {
@@ -616,7 +621,7 @@ void VectorRetargeter::solve_single(const Block& b, HandConfig& q, const HandCon
       stop = StopReason::kConverged;
       break;
     }
-    if (h == now.newton && decrement < config_.trusted_decrease) {
+    if (h == now.newton && decrement < config_.trusted_decrease && std::abs(g) < kTrustedStep * h) {
       // The exact model's error is third order in this small step: take it unverified.
       const double trial = std::clamp(x - g / h, lo, hi);
       const double s = trial - x;
