@@ -303,26 +303,30 @@ TEST(Solver, PinchTermsCloseThePinchWithHysteresis) {
 
 TEST(Solver, PerFrameCallsDoNotAllocate) {
   CHECK_TRUE(alloc::guard_active());
-  for (Hand h : kAllHands) {
-    RetargetConfig c = hand_config(h);
-    c.pinch.enabled = true;
-    auto r = make_retargeter(c);
-    auto k = tip_kinematics(c);
-    std::mt19937 rng(2);
-    std::vector<hand::HandPoints> frames;
-    for (int n = 0; n < 20; ++n)
-      frames.push_back(keypoints_at(*k, random_inside(*r, rng), c.scale));
-    HandConfig q(6), g(6);
-    FullConfig all;
-    const HandConfig mid = 0.5 * (r->lower() + r->upper());
-    alloc::Scope scope;
-    for (const hand::HandPoints& kp : frames) {
-      (void)r->retarget(kp, q);
-      (void)r->objective(q, mid, &g);
-      (void)r->solve(mid, q, g);
-      r->kinematics().expand(q, all);
+  // Pinch terms on: one block for the whole hand; off: the thumb block and the fingers'
+  // scalar path.
+  for (int pinch = 0; pinch < 2; ++pinch) {
+    for (Hand h : kAllHands) {
+      RetargetConfig c = hand_config(h);
+      c.pinch.enabled = pinch == 1;
+      auto r = make_retargeter(c);
+      auto k = tip_kinematics(c);
+      std::mt19937 rng(2);
+      std::vector<hand::HandPoints> frames;
+      for (int n = 0; n < 20; ++n)
+        frames.push_back(keypoints_at(*k, random_inside(*r, rng), c.scale));
+      HandConfig q(6), g(6);
+      FullConfig all;
+      const HandConfig mid = 0.5 * (r->lower() + r->upper());
+      alloc::Scope scope;
+      for (const hand::HandPoints& kp : frames) {
+        (void)r->retarget(kp, q);
+        (void)r->objective(q, mid, &g);
+        (void)r->solve(mid, q, g);
+        r->kinematics().expand(q, all);
+      }
+      CHECK_EQUAL(0u, scope.allocations());
     }
-    CHECK_EQUAL(0u, scope.allocations());
   }
 }
 
