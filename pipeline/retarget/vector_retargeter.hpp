@@ -12,13 +12,15 @@
 // kinematics. With pinch terms on, N also counts one finger-to-thumb vector per pinch pair
 // whose target and weight switch to a pinch (DexPilot) while the operator pinches.
 //
-// Solver: projected Levenberg-Marquardt on the Huber terms' reweighted Gauss-Newton model
-// (weights h'(d)/d, which majorise the Huber loss), with the bound-active joints frozen per
-// iteration, steps clipped to the box and accepted only on decrease. E is a sum over blocks of
-// joints that share no term (the smoothness term and the box are per joint), so configure()
-// splits the joints into those blocks (one per finger for palm-to-tip vectors; pinch terms tie
-// the thumb to the fingers) and each block is minimised on its own, evaluating only its own
-// chains: a finger that has converged costs nothing more. Iteration and time caps; everything
+// Solver: projected Newton with the exact Hessian (analytic second derivatives of the chains)
+// where it is positive definite, else the Huber terms' reweighted Gauss-Newton model (weights
+// h'(d)/d, which majorise the Huber loss), with the bound-active joints frozen per iteration,
+// steps clipped to the box and accepted only on decrease; below a small Newton decrement the
+// last Newton step is taken unverified. E is a sum over blocks of joints that share no term
+// (the smoothness term and the box are per joint), so configure() splits the joints into those
+// blocks (one per finger for palm-to-tip vectors; pinch terms tie the thumb to the fingers) and
+// each block is minimised on its own, evaluating only its own chains: a finger that has
+// converged costs nothing more. Iteration and time caps; everything
 // after configure() is allocation-free.
 
 #include "firmware_like/clock.hpp"
@@ -97,17 +99,36 @@ class VectorRetargeter {
     std::array<double, kMaxVectors> weight{};  // w_i h'(d)/d / N: the reweighted GN weight
     std::array<PointJacobian, kMaxVectors> jacobian{};
     double value = 0.0;
+    // Block-local derivatives of the block's part of E, from evaluate_block (index a = block
+    // joint a): the gradient, the Gauss-Newton model (positive definite) and the exact
+    // Hessian (when every chain is revolute).
+    HandConfig gradient;
+    JointSquare gauss_newton;
+    JointSquare newton;
+    bool exact = false;
   };
   bool evaluate(const HandConfig& q, const HandConfig& q_prev, bool with_jacobian, Terms& t);
   // Joints that share terms, the terms and the frames they need.
   struct Block {
     int joint_count = 0;
     std::array<int, kMaxHandJoints> joints{};
+    std::array<int, kMaxHandJoints> local{};  // optimised joint -> block index, or -1
     int term_count = 0;
     std::array<int, kMaxVectors> terms{};
     int point_count = 0;
     std::array<int, kMaxHandPoints> points{};
+    bool single = false;  // one joint, revolute chains: the scalar path
   };
+  // The block's part of E and its first and second derivatives along its only joint.
+  struct Scalar {
+    double value = 0.0;
+    double gradient = 0.0;
+    double gauss_newton = 0.0;  // the reweighted Gauss-Newton model, > 0 with smoothness
+    double newton = 0.0;        // the exact second derivative
+  };
+  bool evaluate_single(const Block& b, HandConfig& q, const HandConfig& q_prev, Scalar& s);
+  void solve_single(const Block& b, HandConfig& q, const HandConfig& q_prev, Nanos deadline,
+                    bool first, double& value);
   void build_blocks();
   // The block's part of E (its terms, its joints' smoothness) into t.value.
   bool evaluate_block(const Block& b, const HandConfig& q, const HandConfig& q_prev, Terms& t);
@@ -115,9 +136,9 @@ class VectorRetargeter {
   // Minimises the block's part of E in place (only the block's joints of q change).
   void solve_block(const Block& b, HandConfig& q, const HandConfig& q_prev, Nanos deadline,
                    bool first, double& value);
-  // Reading the clock costs about as much as a block iteration, so it is read every
+  // Reading the clock costs about a third of a block evaluation, so it is read every
   // kClockEvery calls: the time cap is overrun by at most that many block iterations.
-  static constexpr int kClockEvery = 4;
+  static constexpr int kClockEvery = 8;
   bool out_of_time(Nanos deadline);
 
   RetargetConfig config_;
@@ -133,6 +154,8 @@ class VectorRetargeter {
   std::array<bool, kMaxVectors> pinched_{};
   std::array<Eigen::Vector3d, kMaxHandPoints> positions_{};
   std::array<PointJacobian, kMaxHandPoints> point_jacobians_{};
+  std::array<Eigen::Vector3d, kMaxHandPoints> along_first_{};  // zero for fixed frames
+  std::array<Eigen::Vector3d, kMaxHandPoints> along_second_{};
   std::array<Terms, 2> terms_{};
   std::array<Block, kMaxHandJoints> blocks_{};
   int block_count_ = 0;
