@@ -1,6 +1,7 @@
 # Unitree B1 quadruped carrying a Z1 arm (paper Fig. 4, Quadrupeds+Gripper): the right hand
 # drives the arm in normal mode; the left hand's pose walks the base at a fixed velocity
-# (fist: forward, pinch: backward, open: stand). Runs on the kinematic simulated arm.
+# (fist: forward, pinch: backward, open: stand). Runs on the kinematic simulated arm;
+# configs/b1_z1-hw.yaml selects the UDP backend (hal/unitree_backend).
 platform: b1_z1
 loops: {rate_hz: 1000, vision_rate_hz: 30, command_rate_hz: 500}
 exo:

@@ -1,5 +1,5 @@
 # Unitree H1 (4-joint arms) with Inspire hands, normal mode. Runs on the kinematic simulated
-# arm (robot.backend: sim); the H1 CAN backend (hal/h1) is the hardware path.
+# arm (robot.backend: sim); configs/h1_inspire-hw.yaml selects the CAN backend (hal/h1).
 platform: h1_inspire
 loops: {rate_hz: 1000, vision_rate_hz: 30, command_rate_hz: 500}
 exo:

@@ -1,5 +1,6 @@
-# Unitree H1 (4-joint arms) with Inspire hands, mirror mode (paper Fig. 4, Humanoid+Hands). Runs on the kinematic simulated
-# arm (robot.backend: sim); the H1 CAN backend (hal/h1) is the hardware path.
+# Unitree H1 (4-joint arms) with Inspire hands, mirror mode (paper Fig. 4, Humanoid+Hands).
+# Runs on the kinematic simulated arm (robot.backend: sim); for the CAN backend (hal/h1) take
+# the robot section of configs/h1_inspire-hw.yaml.
 platform: h1_inspire_mirror
 loops: {rate_hz: 1000, vision_rate_hz: 30, command_rate_hz: 500}
 exo:

@@ -1,6 +1,6 @@
 # Two xArm7 arms with PSYONIC Ability hands, normal mode (paper Fig. 4, Dual-Arm+Hands).
-# Runs on the in-process xArm mock controllers; for the real arms set robot.backend: xarm and
-# each arm's host (docs/run.md, docs/robots.md section 5).
+# Runs on the in-process xArm mock controllers; configs/xarm7_ability-hw.yaml drives the real
+# arms over TCP (robot.backend: xarm; docs/run.md, docs/robots.md section 5).
 platform: xarm7_ability
 loops: {rate_hz: 1000, vision_rate_hz: 30, command_rate_hz: 250}
 exo:

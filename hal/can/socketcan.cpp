@@ -1,5 +1,7 @@
 #include "hal/can/socketcan.hpp"
 
+#include "hal/can/error_frame.hpp"
+
 #include <fcntl.h>
 #include <linux/can.h>
 #include <linux/can/error.h>
@@ -160,7 +162,8 @@ ReceiveResult SocketCan::receive(Frame& out) noexcept {
     }
     if (n != CAN_MTU && n != CANFD_MTU) continue;  // not a frame: ignore
     if ((raw.can_id & CAN_ERR_FLAG) != 0) {
-      on_error_frame(raw.can_id & CAN_ERR_MASK, raw.data);
+      decode_error_frame(raw.can_id & CAN_ERR_MASK,
+                         std::span<const std::uint8_t>(raw.data, CAN_ERR_DLC), state_, counters_);
       continue;
     }
     out.extended = (raw.can_id & CAN_EFF_FLAG) != 0;
@@ -175,28 +178,6 @@ ReceiveResult SocketCan::receive(Frame& out) noexcept {
     return ReceiveResult::Frame;
   }
   return ReceiveResult::None;
-}
-
-void SocketCan::on_error_frame(std::uint32_t error_class, const std::uint8_t* data) noexcept {
-  ++counters_.error_frames;
-  if ((error_class & CAN_ERR_ACK) != 0) ++counters_.no_ack;
-  if ((error_class & CAN_ERR_CRTL) != 0) {
-    const std::uint8_t ctrl = data[1];
-    if ((ctrl & (CAN_ERR_CRTL_RX_OVERFLOW | CAN_ERR_CRTL_TX_OVERFLOW)) != 0)
-      ++counters_.rx_overflow;
-    if ((ctrl & (CAN_ERR_CRTL_RX_PASSIVE | CAN_ERR_CRTL_TX_PASSIVE)) != 0) {
-      state_ = BusState::Passive;
-    } else if ((ctrl & (CAN_ERR_CRTL_RX_WARNING | CAN_ERR_CRTL_TX_WARNING)) != 0) {
-      state_ = BusState::Warning;
-    } else if ((ctrl & CAN_ERR_CRTL_ACTIVE) != 0) {
-      state_ = BusState::Active;
-    }
-  }
-  if ((error_class & CAN_ERR_BUSOFF) != 0) {
-    state_ = BusState::BusOff;
-    ++counters_.bus_off_events;
-  }
-  if ((error_class & CAN_ERR_RESTARTED) != 0) state_ = BusState::Active;
 }
 
 }  // namespace ace::can

@@ -37,8 +37,6 @@ class SocketCan final : public Transport {
   int last_errno() const noexcept { return last_errno_; }
 
  private:
-  void on_error_frame(std::uint32_t error_class, const std::uint8_t* data) noexcept;
-
   int fd_ = -1;
   bool fd_mode_ = false;
   std::string interface_;

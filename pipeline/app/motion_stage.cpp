@@ -34,6 +34,7 @@ MotionStage::MotionStage(const RunConfig& config, MotionInputs io, AppFaults& fa
 
 Status MotionStage::configure() {
   if (Status s = mapper_.configure(config_.mapping); !s) return std::move(s).context("mapping");
+  apply_workspace_calibrations(config_, mapper_);
   for (int r = 0; r < 2; ++r) {
     solvers_[static_cast<std::size_t>(r)] = io_.command[r] != nullptr ? io_.solver[r] : nullptr;
     if (io_.command[r] != nullptr && io_.solver[r] == nullptr) {

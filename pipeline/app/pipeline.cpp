@@ -5,8 +5,9 @@
 
 #include "firmware_like/report.hpp"
 #include "hal/dynamixel/emulator_motion.hpp"
-#include "hal/sim/sim_backend.hpp"
 #include "hal/xarm/xarm_backend.hpp"
+#include "pipeline/app/backend_factory.hpp"
+#include "pipeline/app/wire_backends.hpp"
 #include "pipeline/retarget/vector_retargeter.hpp"
 
 namespace ace::app {
@@ -140,43 +141,11 @@ Status Pipeline::build_robot_arm(int r) {
   chain.watchdog_action = robot::WatchdogAction::Hold;
   chain.enable_threshold = config_.enable_threshold;
 
-  switch (config_.backend) {
-    case BackendKind::xarm_mock:
-    case BackendKind::xarm: {
-      if (solver->dof() != 7) {
-        return Status::error(where +
-                             ".model: the xArm7 backend needs a 7-joint arm, the model has " +
-                             std::to_string(solver->dof()));
-      }
-      xarm::XarmConfig xc;
-      xc.host = a.host;
-      xc.control_port = static_cast<std::uint16_t>(a.control_port);
-      xc.report_port = static_cast<std::uint16_t>(a.report_port);
-      if (config_.backend == BackendKind::xarm_mock) {
-        mocks_[static_cast<std::size_t>(r)] = std::make_unique<xarm::MockServer>();
-        xarm::MockServerOptions mo;
-        if (Status s = mocks_[static_cast<std::size_t>(r)]->start(mo); !s) {
-          return std::move(s).context(where + " xArm mock");
-        }
-        xc.host = "127.0.0.1";
-        xc.control_port = mocks_[static_cast<std::size_t>(r)]->control_port();
-        xc.report_port = mocks_[static_cast<std::size_t>(r)]->report_port();
-      }
-      backends_[static_cast<std::size_t>(r)] = std::make_unique<xarm::XarmBackend>(xc);
-      break;
-    }
-    case BackendKind::sim: {
-      sim::SimConfig sc;
-      sc.model_path = a.model;
-      sc.tip = a.tip;
-      sc.hand_count = chain.hand_count;
-      sc.max_acceleration = config_.max_acceleration;
-      auto logged = std::make_unique<LoggedBackend>(std::make_unique<sim::SimBackend>(sc));
-      sims_[static_cast<std::size_t>(r)] = logged.get();
-      backends_[static_cast<std::size_t>(r)] = std::move(logged);
-      break;
-    }
-  }
+  RobotBackendParts parts;
+  if (Status s = make_robot_backend(config_, r, chain, solver->dof(), parts); !s) return s;
+  backends_[static_cast<std::size_t>(r)] = std::move(parts.backend);
+  mocks_[static_cast<std::size_t>(r)] = std::move(parts.mock);
+  sims_[static_cast<std::size_t>(r)] = parts.sim;
   RobotStageConfig rc;
   rc.name = r == 0 ? "robot_left" : "robot_right";
   rc.side = r;
@@ -186,6 +155,7 @@ Status Pipeline::build_robot_arm(int r) {
   robots_[static_cast<std::size_t>(r)] = std::make_unique<RobotStage>(
       rc, *backends_[static_cast<std::size_t>(r)], *command_rings_[static_cast<std::size_t>(r)],
       faults_, *telemetry_);
+  robots_[static_cast<std::size_t>(r)]->set_base_drive(parts.base);
   return Status::ok();
 }
 
@@ -295,6 +265,12 @@ std::string Pipeline::failure() const {
               backends_[static_cast<std::size_t>(s)].get())) {
         if (x->controller_error() != 0)
           code = ", controller error code " + std::to_string(x->controller_error());
+      } else if (const auto* h =
+                     dynamic_cast<const H1Arm*>(backends_[static_cast<std::size_t>(s)].get())) {
+        code = std::string(", ") + h1::h1_fault_name(h->fault());
+      } else if (const auto* z =
+                     dynamic_cast<const Z1OnB1*>(backends_[static_cast<std::size_t>(s)].get())) {
+        code = std::string(", ") + unitree::b1z1_fault_name(z->fault());
       }
       return std::string("robot link lost on the ") + side_name(s) +
              " arm: " + robot::robot_error_name(r->link_error()) + " (" +

@@ -86,6 +86,12 @@ void RobotStage::step(const CycleInfo& cycle) noexcept {
   if (robot::has_reason(r.reasons, ChainReason::WatchdogHold)) ++holds_;
   switch (r.action) {
     case ChainAction::Send: {
+      if (base_ != nullptr) {
+        const bool held = robot::has_reason(r.reasons, ChainReason::WatchdogHold);
+        // A refused velocity (non-finite) is not sent: the base stands once its last one ages.
+        (void)base_->drive_base(held ? BaseVelocity{} : latest_.payload.base,
+                                held ? now : request.stamp);
+      }
       const RobotError e = backend_.send(out_);
       const Nanos sent = monotonic_now();
       if (e != RobotError::None && e != RobotError::BadCommand) {

@@ -29,6 +29,16 @@ struct SentCommand {
 using SentCommandMsg = Stamped<SentCommand>;
 using SentCommandRing = SpscRing<SentCommandMsg, 1024>;
 
+// A backend that also walks a mobile base (B1 + Z1). The stage hands it the command's base
+// velocity with each arm command it sends: a held (stale) command sends zero, so the base
+// stands whenever the arm holds.
+class BaseDrive {
+ public:
+  virtual ~BaseDrive() = default;
+  // Control thread; must not block or allocate. `stamp`: when the velocity was computed.
+  virtual robot::RobotError drive_base(const BaseVelocity& velocity, Nanos stamp) noexcept = 0;
+};
+
 struct RobotStageConfig {
   const char* name = "robot";
   int side = 0;
@@ -53,6 +63,8 @@ class RobotStage final : public Stage {
   void trigger_estop() noexcept { chain_.trigger_estop(); }
   // The recorder seam: sent commands go to this ring when set (before start).
   void set_record_ring(SentCommandRing* ring) noexcept { record_ = ring; }
+  // The base seam: set before start for a backend that drives a base.
+  void set_base_drive(BaseDrive* base) noexcept { base_ = base; }
 
   // State at configure (IK seed); valid after configure().
   const robot::RobotState& initial_state() const noexcept { return initial_; }
@@ -97,6 +109,7 @@ class RobotStage final : public Stage {
   std::uint64_t holds_ = 0;
   robot::ChainReasons reasons_seen_ = 0;
   SentCommandRing* record_ = nullptr;
+  BaseDrive* base_ = nullptr;
   SequenceCounter record_seq_;
   std::atomic<Nanos> live_e2e_{0};
   std::atomic<Nanos> live_hand_{0};

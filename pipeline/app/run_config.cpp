@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "calib/workspace_file.hpp"
+#include "hal/net/udp_socket.hpp"
 #include "pipeline/app/yaml_map.hpp"
 #include "pipeline/mapping/mode_mapper.hpp"
 
@@ -42,6 +44,10 @@ const char* to_string(BackendKind b) {
       return "xarm";
     case BackendKind::sim:
       return "sim";
+    case BackendKind::h1_can:
+      return "h1_can";
+    case BackendKind::b1z1_udp:
+      return "b1z1_udp";
   }
   return "?";
 }
@@ -85,13 +91,77 @@ Status read_exo_arm(const YamlMap& parent, const char* key, ExoArmSettings& a) {
   return Status::ok();
 }
 
+Status read_h1_arm(const YamlMap& arm, H1ArmSettings& h) {
+  YamlMap can, hand;
+  if (Status s = arm.map("can", can); !s) return s;
+  if (Status s = arm.map("hand", hand); !s) return s;
+  if (Status s = can.check_keys({"interface", "motor_ids", "signs", "offsets", "kp", "kd",
+                                 "damping_kd", "stale_after_ms"});
+      !s)
+    return s;
+  if (Status s = hand.check_keys(
+          {"device", "baud", "id", "framing", "reply_timeout_ms", "stale_after_ms"});
+      !s)
+    return s;
+  constexpr std::size_t kJoints = 8;  // robot::kMaxArmJoints
+  std::string framing = h.hand_modbus ? "modbus_rtu" : "protocol_a";
+  for (Status s :
+       {can.read("interface", h.interface), can.read("motor_ids", h.motor_ids, 1, 255, kJoints),
+        can.read("signs", h.signs, -1.0, 1.0, kJoints),
+        can.read("offsets", h.offsets, -12.5, 12.5, kJoints), can.read("kp", h.kp, 0.0, 500.0),
+        can.read("kd", h.kd, 0.0, 5.0), can.read("damping_kd", h.damping_kd, 0.0, 5.0),
+        can.read("stale_after_ms", h.stale_after_ms, 1.0, 1000.0),
+        hand.read("device", h.hand_device), hand.read("baud", h.hand_baud, 9600, 4000000),
+        hand.read("id", h.hand_id, 1, 254),
+        hand.read_choice("framing", framing, {"protocol_a", "modbus_rtu"}),
+        hand.read("reply_timeout_ms", h.hand_reply_timeout_ms, 1.0, 1000.0),
+        hand.read("stale_after_ms", h.hand_stale_after_ms, 1.0, 10000.0)}) {
+    if (!s) return s;
+  }
+  for (double sign : h.signs) {
+    if (sign != 1.0 && sign != -1.0) return can.error("signs", "each sign must be 1 or -1");
+  }
+  h.hand_modbus = framing == "modbus_rtu";
+  return Status::ok();
+}
+
+Status read_b1z1(const YamlMap& robot, B1Z1Settings& b) {
+  YamlMap m;
+  if (Status s = robot.map("b1z1", m); !s) return s;
+  if (Status s =
+          m.check_keys({"b1_address", "b1_port", "b1_local_port", "z1_address", "z1_port",
+                        "z1_local_port", "stale_after_ms", "gripper_closed", "gripper_open"});
+      !s)
+    return s;
+  for (Status s :
+       {m.read("b1_address", b.b1_address), m.read("b1_port", b.b1_port, 1, 65535),
+        m.read("b1_local_port", b.b1_local_port, 0, 65535), m.read("z1_address", b.z1_address),
+        m.read("z1_port", b.z1_port, 1, 65535), m.read("z1_local_port", b.z1_local_port, 0, 65535),
+        m.read("stale_after_ms", b.stale_after_ms, 1.0, 1000.0),
+        m.read("gripper_closed", b.gripper_closed, -3.2, 3.2),
+        m.read("gripper_open", b.gripper_open, -3.2, 3.2)}) {
+    if (!s) return s;
+  }
+  for (const char* key : {"b1_address", "z1_address"}) {
+    net::Endpoint e;
+    const std::string& address = key[0] == 'b' ? b.b1_address : b.z1_address;
+    if (Status s = net::parse_endpoint(address, 1, e); !s) return m.error(key, s.message());
+  }
+  if (b.gripper_open == b.gripper_closed) {
+    return m.error("gripper_open", "must differ from gripper_closed");
+  }
+  return Status::ok();
+}
+
 Status read_robot_arm(const YamlMap& parent, const char* key, RobotArmSettings& a) {
   YamlMap m;
   if (Status s = parent.map(key, m); !s) return s;
-  if (Status s = m.check_keys({"enabled", "model", "tip", "base_position", "base_rpy",
-                               "end_effector", "host", "control_port", "report_port"});
+  if (Status s =
+          m.check_keys({"enabled", "model", "tip", "base_position", "base_rpy", "end_effector",
+                        "host", "control_port", "report_port", "can", "hand"});
       !s)
     return s;
+  if (Status s = read_h1_arm(m, a.h1); !s) return s;
   std::string ee = to_string(a.end_effector);
   for (Status s :
        {m.read("enabled", a.enabled), m.read("model", a.model), m.read("tip", a.tip),
@@ -108,14 +178,39 @@ Status read_robot_arm(const YamlMap& parent, const char* key, RobotArmSettings& 
   return Status::ok();
 }
 
-Status read_mapping_arm(const YamlMap& parent, const char* key, mapping::ArmMappingConfig& a) {
+// mapping.<side>.workspace_calibration: the file is read now, so that a missing or corrupt one
+// stops the run before anything starts, with the command that makes it.
+Status read_workspace_file(const YamlMap& m, const char* side, RunConfig& c, int e) {
+  if (!m.has("workspace_calibration")) return Status::ok();
+  std::string path;
+  if (Status s = m.read("workspace_calibration", path); !s) return s;
+  const std::string make =
+      std::string("; make it with 'ace calib workspace --arm ") + side + " --out " + path + "'";
+  if (path.empty()) return m.error("workspace_calibration", "empty path" + make);
+  calib::WorkspaceCalibration w;
+  if (Status s = calib::load_workspace_calibration(path, w); !s) {
+    return m.error("workspace_calibration", s.message() + make);
+  }
+  if (w.arm != side) {
+    return m.error("workspace_calibration", path + " was recorded for the " + w.arm +
+                                                " exoskeleton arm, not the " + side + make);
+  }
+  c.workspace_file[e] = path;
+  c.workspace[e] = w.mapping;
+  c.has_workspace[e] = true;
+  return Status::ok();
+}
+
+Status read_mapping_arm(const YamlMap& parent, const char* key, mapping::ArmMappingConfig& a,
+                        RunConfig& c, int e) {
   YamlMap m;
   if (Status s = parent.map(key, m); !s) return s;
   if (Status s = m.check_keys({"enabled", "pos_scale", "center", "radius", "wrist_init_pos",
                                "position_min", "position_max", "contact_operator_point",
-                               "contact_target_point", "filter_alpha"});
+                               "contact_target_point", "filter_alpha", "workspace_calibration"});
       !s)
     return s;
+  if (Status s = read_workspace_file(m, key, c, e); !s) return s;
   double scale = a.position_scale.x();
   const bool has_scale = m.has("pos_scale");
   for (Status s :
@@ -166,12 +261,56 @@ Status read_mapping(const YamlMap& root, RunConfig& c) {
                    m.read("ramp_cycles", c.mapping.ramp_cycles, 1, 1000000),
                    start.read("required", c.mapping.start.required),
                    start.read("frames", c.mapping.start.frames, 1, 1000000),
-                   read_mapping_arm(m, "left", c.mapping.left),
-                   read_mapping_arm(m, "right", c.mapping.right)}) {
+                   read_mapping_arm(m, "left", c.mapping.left, c, 0),
+                   read_mapping_arm(m, "right", c.mapping.right, c, 1)}) {
     if (!s) return s;
   }
   if (Status s = mapping::validate(c.mapping); !s) {
     return Status::error(m.file() + ": mapping: " + s.message());
+  }
+  return Status::ok();
+}
+
+// What each wire backend needs, named by key and file line.
+Status check_backend_keys(const YamlMap& robot, const RunConfig& c) {
+  const int arms = (c.arm[0].enabled ? 1 : 0) + (c.arm[1].enabled ? 1 : 0);
+  if (c.backend == BackendKind::b1z1_udp && arms != 1) {
+    return robot.error("backend", "b1z1_udp drives one Z1 arm: enable exactly one robot arm");
+  }
+  for (int r = 0; r < 2; ++r) {
+    if (!c.arm[r].enabled) continue;
+    const char* side = r == 0 ? "left" : "right";
+    YamlMap arm;
+    if (Status s = robot.map(side, arm); !s) return s;
+    const H1ArmSettings& h = c.arm[r].h1;
+    if (c.backend == BackendKind::h1_can) {
+      YamlMap can, hand;
+      (void)arm.map("can", can);
+      (void)arm.map("hand", hand);
+      if (h.motor_ids.empty()) {
+        return can.error("motor_ids", "required with robot.backend h1_can (one id per joint)");
+      }
+      if (!h.signs.empty() && h.signs.size() != h.motor_ids.size()) {
+        return can.error("signs", "one per motor id");
+      }
+      if (!h.offsets.empty() && h.offsets.size() != h.motor_ids.size()) {
+        return can.error("offsets", "one per motor id");
+      }
+      const bool inspire = c.arm[r].end_effector == EndEffector::inspire_hand;
+      if (inspire && h.hand_device.empty()) {
+        return hand.error("device", "required with end_effector inspire_hand on backend h1_can");
+      }
+      if (!inspire && c.arm[r].end_effector != EndEffector::none) {
+        return arm.error("end_effector", "backend h1_can drives none or inspire_hand");
+      }
+      if (!inspire && !h.hand_device.empty()) {
+        return hand.error("device", "set end_effector: inspire_hand to drive this hand");
+      }
+    }
+    if (c.backend == BackendKind::b1z1_udp && c.arm[r].end_effector != EndEffector::none &&
+        c.arm[r].end_effector != EndEffector::gripper) {
+      return arm.error("end_effector", "the Z1 carries none or gripper");
+    }
   }
   return Status::ok();
 }
@@ -233,8 +372,9 @@ Status read_all(const YamlMap& root, RunConfig& c) {
 
   YamlMap robot;
   if (Status s = root.map("robot", robot); !s) return s;
-  if (Status s = robot.check_keys({"backend", "velocity_scale", "max_acceleration",
-                                   "enable_threshold", "watchdog_ms", "base", "left", "right"});
+  if (Status s =
+          robot.check_keys({"backend", "velocity_scale", "max_acceleration", "enable_threshold",
+                            "watchdog_ms", "base", "left", "right", "b1z1"});
       !s)
     return s;
   std::string backend = to_string(c.backend);
@@ -243,19 +383,22 @@ Status read_all(const YamlMap& root, RunConfig& c) {
   if (Status s = base.check_keys({"control", "speed"}); !s) return s;
   std::string base_control = c.base == BaseControl::hand_gestures ? "hand_gestures" : "none";
   for (Status s :
-       {robot.read_choice("backend", backend, {"xarm_mock", "xarm", "sim"}),
+       {robot.read_choice("backend", backend, {"xarm_mock", "xarm", "sim", "h1_can", "b1z1_udp"}),
         robot.read("velocity_scale", c.velocity_scale, 0.01, 1.0),
         robot.read("max_acceleration", c.max_acceleration, 0.1, 1000.0),
         robot.read("enable_threshold", c.enable_threshold, 0.0, 10.0),
         robot.read("watchdog_ms", c.watchdog_ms, 1.0, 10000.0),
         base.read_choice("control", base_control, {"none", "hand_gestures"}),
         base.read("speed", c.base_speed, 0.0, 2.0), read_robot_arm(robot, "left", c.arm[0]),
-        read_robot_arm(robot, "right", c.arm[1])}) {
+        read_robot_arm(robot, "right", c.arm[1]), read_b1z1(robot, c.b1z1)}) {
     if (!s) return s;
   }
-  c.backend = backend == "xarm"  ? BackendKind::xarm
-              : backend == "sim" ? BackendKind::sim
-                                 : BackendKind::xarm_mock;
+  c.backend = backend == "xarm"       ? BackendKind::xarm
+              : backend == "sim"      ? BackendKind::sim
+              : backend == "h1_can"   ? BackendKind::h1_can
+              : backend == "b1z1_udp" ? BackendKind::b1z1_udp
+                                      : BackendKind::xarm_mock;
+  if (Status s = check_backend_keys(robot, c); !s) return s;
   c.base = base_control == "hand_gestures" ? BaseControl::hand_gestures : BaseControl::none;
 
   YamlMap telemetry;
@@ -286,6 +429,12 @@ Status load_run_config(const std::string& file, RunConfig& out) {
   if (Status s = validate(c); !s) return Status::error(file + ": " + s.message());
   out = c;
   return Status::ok();
+}
+
+void apply_workspace_calibrations(const RunConfig& c, mapping::ModeMapper& mapper) {
+  for (int e = 0; e < 2; ++e) {
+    if (c.has_workspace[e]) mapper.use_workspace(static_cast<mapping::Side>(e), c.workspace[e]);
+  }
 }
 
 Status validate(const RunConfig& c) {

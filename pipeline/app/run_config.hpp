@@ -7,9 +7,12 @@
 #include <Eigen/Dense>
 
 #include <string>
+#include <vector>
 
 #include "firmware_like/status.hpp"
 #include "pipeline/mapping/mapping_config.hpp"
+#include "pipeline/mapping/mode_mapper.hpp"
+#include "pipeline/mapping/workspace_calibration.hpp"
 
 namespace ace::app {
 
@@ -17,7 +20,10 @@ enum class ExoSource { emulator, serial };
 enum class HandSource { scripted, video, none };
 // What a robot arm carries at its wrist.
 enum class EndEffector { none, gripper, ability_hand, inspire_hand };
-enum class BackendKind { xarm_mock, xarm, sim };
+// sim: hal/sim kinematic robot; xarm_mock: xArm mock controllers in-process; the others speak
+// the robot's wire protocol: xarm (TCP), h1_can (MIT motors on SocketCAN + Inspire on serial),
+// b1z1_udp (B1 sport service + Z1 controller over UDP).
+enum class BackendKind { xarm_mock, xarm, sim, h1_can, b1z1_udp };
 // B1 + Z1: the left hand's gestures walk the base (paper Fig. 4).
 enum class BaseControl { none, hand_gestures };
 
@@ -28,6 +34,38 @@ struct ExoArmSettings {
   std::string calibration;  // optional calibration file (ace calib exo)
   int motion_seed = 1;      // emulator: operator motion generator seed
   std::string motion_csv;   // emulator: play t,q1..q6 rows instead
+};
+
+// robot.<side>.can and robot.<side>.hand: an H1-class arm on SocketCAN (backend h1_can).
+struct H1ArmSettings {
+  std::string interface = "can0";
+  std::vector<int> motor_ids;   // one per arm joint, in the model's joint order
+  std::vector<double> signs;    // motor = sign * joint + offset; empty: all +1
+  std::vector<double> offsets;  // [rad]; empty: all 0
+  double kp = 20.0;             // tracking gains
+  double kd = 1.0;
+  double damping_kd = 1.0;       // the safe stop's damping gain (kp = 0)
+  double stale_after_ms = 20.0;  // a motor silent this long is a lost link
+  std::string hand_device;       // Inspire hand's serial port; empty: no hand
+  int hand_baud = 115200;
+  int hand_id = 1;
+  bool hand_modbus = false;  // Modbus RTU instead of protocol A
+  double hand_reply_timeout_ms = 20.0;
+  double hand_stale_after_ms = 200.0;  // a hand silent this long is a lost link
+};
+
+// robot.b1z1: the B1's sport service and the Z1 controller (backend b1z1_udp).
+struct B1Z1Settings {
+  std::string b1_address = "192.168.123.220";
+  int b1_port = 8082;
+  int b1_local_port = 8090;  // 0: any
+  std::string z1_address = "127.0.0.1";
+  int z1_port = 8071;
+  int z1_local_port = 8072;      // z1_ctrl answers the SDK's port
+  double stale_after_ms = 50.0;  // a link silent this long is lost
+  // The Z1 gripper joint (index 6) for a closed and a fully open gripper [rad].
+  double gripper_closed = 0.0;
+  double gripper_open = -1.5708;
 };
 
 struct RobotArmSettings {
@@ -41,6 +79,7 @@ struct RobotArmSettings {
   std::string host = "127.0.0.1";  // xarm: the control box
   int control_port = 502;
   int report_port = 30003;
+  H1ArmSettings h1;  // h1_can
 };
 
 struct RunConfig {
@@ -71,6 +110,11 @@ struct RunConfig {
 
   // Mapping (preset + mode + overrides).
   mapping::MappingConfig mapping;
+  // mapping.<side>.workspace_calibration: the file `ace calib workspace` wrote for that
+  // exoskeleton arm (empty: none); loaded with the configuration, Eq. 1 is then anchored at it.
+  std::string workspace_file[2];
+  bool has_workspace[2] = {false, false};
+  mapping::WorkspaceMapping workspace[2];
 
   // Robot.
   BackendKind backend = BackendKind::xarm_mock;
@@ -81,6 +125,7 @@ struct RunConfig {
   double watchdog_ms = 50.0;       // commands older than this hold the arm
   BaseControl base = BaseControl::none;
   double base_speed = 0.3;  // [m/s] fixed walking speed of the gesture command
+  B1Z1Settings b1z1;        // b1z1_udp
 
   std::string telemetry_file = "build/ace-run-latency.txt";
 };
@@ -100,5 +145,8 @@ Status parse_run_config(const std::string& text, const std::string& name, RunCon
 
 // Cross-key checks (also run by the loaders).
 Status validate(const RunConfig& config);
+
+// Hands each loaded workspace calibration to the mapper (after its configure()).
+void apply_workspace_calibrations(const RunConfig& config, mapping::ModeMapper& mapper);
 
 }  // namespace ace::app

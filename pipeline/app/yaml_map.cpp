@@ -3,6 +3,8 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
+#include <utility>
 
 namespace ace::app {
 
@@ -144,6 +146,41 @@ Status YamlMap::read(const char* key, Eigen::Vector3d& out) const {
   }
   out = v;
   return Status::ok();
+}
+
+namespace {
+template <class T>
+Status read_list(const YamlMap& m, const YAML::Node& n, const char* key, std::vector<T>& out, T min,
+                 T max, std::size_t max_count) {
+  std::ostringstream what;
+  what << "must be a list of 1 to " << max_count << (std::is_integral_v<T> ? " whole" : "")
+       << " numbers in [" << min << ", " << max << "]";
+  if (!n.IsSequence() || n.size() == 0 || n.size() > max_count) return m.error(key, what.str());
+  std::vector<T> v;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    double x = 0;
+    if (!n[i].IsScalar() || !YAML::convert<double>::decode(n[i], x) || !std::isfinite(x) ||
+        x < static_cast<double>(min) || x > static_cast<double>(max) ||
+        (std::is_integral_v<T> && x != std::floor(x))) {
+      return m.error(key, what.str());
+    }
+    v.push_back(static_cast<T>(x));
+  }
+  out = std::move(v);
+  return Status::ok();
+}
+}  // namespace
+
+Status YamlMap::read(const char* key, std::vector<double>& out, double min, double max,
+                     std::size_t max_count) const {
+  if (!has(key)) return Status::ok();
+  return read_list(*this, node_[key], key, out, min, max, max_count);
+}
+
+Status YamlMap::read(const char* key, std::vector<int>& out, int min, int max,
+                     std::size_t max_count) const {
+  if (!has(key)) return Status::ok();
+  return read_list(*this, node_[key], key, out, min, max, max_count);
 }
 
 Status YamlMap::read_choice(const char* key, std::string& out,

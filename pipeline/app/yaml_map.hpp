@@ -8,6 +8,7 @@
 
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 #include "firmware_like/status.hpp"
 
@@ -32,6 +33,11 @@ class YamlMap {
   Status read(const char* key, double& out, double min, double max) const;
   Status read(const char* key, int& out, int min, int max) const;
   Status read(const char* key, Eigen::Vector3d& out) const;
+  // A list of 1 to `max_count` numbers, each in [min, max].
+  Status read(const char* key, std::vector<double>& out, double min, double max,
+              std::size_t max_count) const;
+  Status read(const char* key, std::vector<int>& out, int min, int max,
+              std::size_t max_count) const;
   // One of `accepted`; the message lists them.
   Status read_choice(const char* key, std::string& out,
                      std::initializer_list<const char*> accepted) const;
