@@ -4,7 +4,9 @@
 #include <linux/netlink.h>
 #include <linux/rtnetlink.h>
 #include <net/if.h>
+#include <sys/mount.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -84,6 +86,21 @@ std::string set_link(const std::string& name, bool up, int mtu) {
   req.info.ifi_flags = up ? IFF_UP : 0;
   if (mtu > 0) add_attr(req, IFLA_MTU, &mtu, sizeof mtu);
   return talk(req);
+}
+
+}  // namespace ace::test
+
+namespace ace::test {
+
+std::string ensure_devpts() {
+  if (::access("/dev/pts/ptmx", F_OK) == 0) return {};
+  if (::mkdir("/dev/pts", 0755) != 0 && errno != EEXIST) {
+    return std::string("mkdir /dev/pts: ") + std::strerror(errno);
+  }
+  if (::mount("devpts", "/dev/pts", "devpts", 0, "ptmxmode=0666,mode=0620") != 0) {
+    return std::string("mount devpts: ") + std::strerror(errno);
+  }
+  return {};
 }
 
 }  // namespace ace::test
