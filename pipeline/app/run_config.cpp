@@ -185,7 +185,7 @@ Status read_workspace_file(const YamlMap& m, const char* side, RunConfig& c, int
   std::string path;
   if (Status s = m.read("workspace_calibration", path); !s) return s;
   const std::string make =
-      std::string("; make it with 'ace calib workspace --arm ") + side + " --out " + path + "'";
+      std::string(" (ace calib workspace --arm ") + side + " --out " + path + ")";
   if (path.empty()) return m.error("workspace_calibration", "empty path" + make);
   calib::WorkspaceCalibration w;
   if (Status s = calib::load_workspace_calibration(path, w); !s) {

@@ -22,13 +22,16 @@ void ForwardingBackend::on_cleanup() noexcept {
 H1Arm::H1Arm(h1::H1Config config, can::SocketCanOptions bus)
     : options_(std::move(bus)), arm_(std::make_unique<h1::H1ArmBackend>(std::move(config), bus_)) {}
 
+H1Arm::H1Arm(h1::H1Config config, can::Transport& bus)
+    : own_bus_(false), arm_(std::make_unique<h1::H1ArmBackend>(std::move(config), bus)) {}
+
 H1Arm::~H1Arm() {
   finalize();
   arm_.reset();  // its last damping frame goes out while the socket is still open
 }
 
 Status H1Arm::on_configure() {
-  if (!bus_.is_open()) {
+  if (own_bus_ && !bus_.is_open()) {
     if (Status s = bus_.open(options_); !s) {
       note_error(RobotError::ConnectFailed);
       return std::move(s).context("h1: CAN");

@@ -35,6 +35,8 @@ class ForwardingBackend : public robot::RobotBackend {
 class H1Arm final : public ForwardingBackend {
  public:
   H1Arm(h1::H1Config config, can::SocketCanOptions bus);
+  // On a transport the caller owns (tests: the loopback bus); it must outlive the backend.
+  H1Arm(h1::H1Config config, can::Transport& bus);
   ~H1Arm() override;
   h1::H1Fault fault() const noexcept { return arm_->fault(); }
 
@@ -46,6 +48,7 @@ class H1Arm final : public ForwardingBackend {
 
  private:
   can::SocketCanOptions options_;
+  bool own_bus_ = true;
   can::SocketCan bus_;  // declared before the arm: the arm's last damping frame needs it
   std::unique_ptr<h1::H1ArmBackend> arm_;
   robot::RobotCommand reordered_{};
