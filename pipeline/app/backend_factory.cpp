@@ -71,7 +71,7 @@ Status make_h1(const RunConfig& config, int r, const std::string& where, int dof
   return Status::ok();
 }
 
-Status make_b1z1(const RunConfig& config, int r, const std::string& where, int dof,
+Status make_b1z1(const RunConfig& config, const std::string& where, int dof,
                  const robot::ChainConfig& chain, RobotBackendParts& out) {
   constexpr int kZ1Joints = unitree::B1Z1Backend::kArmJoints - 1;
   if (dof != kZ1Joints) {
@@ -93,7 +93,6 @@ Status make_b1z1(const RunConfig& config, int r, const std::string& where, int d
   g.present = chain.hand_count == 1;
   g.closed = b.gripper_closed;
   g.open = b.gripper_open;
-  (void)r;
   auto z1 = std::make_unique<Z1OnB1>(uc, g);
   out.base = z1.get();
   out.backend = std::move(z1);
@@ -112,7 +111,7 @@ Status make_robot_backend(const RunConfig& config, int r, const robot::ChainConf
     case BackendKind::h1_can:
       return make_h1(config, r, where, dof, out);
     case BackendKind::b1z1_udp:
-      return make_b1z1(config, r, where, dof, chain, out);
+      return make_b1z1(config, where, dof, chain, out);
     case BackendKind::sim: {
       const RobotArmSettings& a = config.arm[r];
       sim::SimConfig sc;
