@@ -2,15 +2,15 @@
 // the built-in simulated rig, with a one-line live status, a summary and latency telemetry at
 // the end. `ace run --demo` runs the executive demo rig instead (firmware_like/demo_rig.hpp).
 
-#include <poll.h>
-#include <termios.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "firmware_like/alloc_guard.hpp"
 #include "firmware_like/cli.hpp"
@@ -22,6 +22,9 @@
 #include "pipeline/app/pipeline.hpp"
 #include "pipeline/app/record_bridge.hpp"
 #include "pipeline/app/run_config.hpp"
+#include "pipeline/app/run_control.hpp"
+#include "pipeline/app/terminal_keys.hpp"
+#include "pipeline/grpc/server.hpp"
 
 namespace ace::cmd {
 
@@ -171,7 +174,17 @@ constexpr cli::Option kOptions[] = {
     {"duration", "SECONDS", "stop after this long (0: until Ctrl-C)", "10"},
     {"rate", "HZ", "control loop rate (overrides loops.rate_hz)", nullptr},
     {"video", "PATH", "feed the hand stage from this video through the hand tracker", nullptr},
-    {"record", "PATH", "record the episode (measured joints, commands) to PATH (HDF5)", nullptr},
+    {"record", "DIR",
+     "record episodes to DIR/episode_<n>.hdf5 (every stream; the first starts at once, keys "
+     "and gRPC start more)",
+     nullptr},
+    {"task", "TEXT", "task name stored with the episodes", ""},
+    {"operator", "NAME", "operator name stored with the episodes", ""},
+    {"grpc", "HOST:PORT",
+     "serve the HandTrackingService and AceControl (HOST:PORT optional: 127.0.0.1:12345)", nullptr},
+    {"grpc-remote", nullptr,
+     "allow --grpc on a non-loopback address (the services have no authentication)", nullptr},
+    {"no-keys", nullptr, "do not read keys from the terminal", nullptr},
     {"render", "DIR", "write offscreen frames of the simulated robot to DIR", nullptr},
     {"telemetry", "FILE", "latency telemetry file written at exit (overrides telemetry.file)",
      nullptr},
@@ -184,37 +197,101 @@ constexpr cli::Option kOptions[] = {
     {"demo", nullptr, "run the executive demo rig instead (ace run --demo --help)", nullptr},
 };
 
-// Keys while running on a terminal: 'e' or space = e-stop, 's' = start without the gesture.
-class KeyReader {
- public:
-  KeyReader() {
-    active_ = isatty(STDIN_FILENO) != 0 && tcgetattr(STDIN_FILENO, &saved_) == 0;
-    if (!active_) return;
-    termios raw = saved_;
-    raw.c_lflag &= static_cast<tcflag_t>(~(ICANON | ECHO));
-    raw.c_cc[VMIN] = 0;
-    raw.c_cc[VTIME] = 0;
-    tcsetattr(STDIN_FILENO, TCSANOW, &raw);
-  }
-  ~KeyReader() {
-    if (active_) tcsetattr(STDIN_FILENO, TCSANOW, &saved_);
-  }
-  int key() {
-    if (!active_) return -1;
-    pollfd p{STDIN_FILENO, POLLIN, 0};
-    if (::poll(&p, 1, 0) <= 0) return -1;
-    char c = 0;
-    return ::read(STDIN_FILENO, &c, 1) == 1 ? c : -1;
-  }
-
- private:
-  termios saved_{};
-  bool active_ = false;
-};
-
 int fail(const std::string& message, int code) {
   std::fprintf(stderr, "ace run: %s\n", message.c_str());
   return code;
+}
+
+constexpr const char* kDefaultGrpc = "127.0.0.1:12345";
+
+// "--grpc" without a value takes the default address.
+std::vector<char*> with_grpc_default(int argc, char** argv) {
+  static char fallback[] = "127.0.0.1:12345";
+  std::vector<char*> out(argv, argv + argc);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (std::strcmp(out[i], "--grpc") != 0) continue;
+    if (i + 1 == out.size() || std::strncmp(out[i + 1], "--", 2) == 0)
+      out.insert(out.begin() + static_cast<std::ptrdiff_t>(i) + 1, fallback);
+  }
+  return out;
+}
+
+bool loopback(const std::string& host) {
+  return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
+}
+
+Status parse_grpc(const std::string& text, bool remote, grpc_stream::ServerOptions& o) {
+  const std::size_t colon = text.rfind(':');
+  if (colon == std::string::npos || colon + 1 == text.size())
+    return Status::error("--grpc: expected HOST:PORT, e.g. " + std::string(kDefaultGrpc));
+  std::string host = text.substr(0, colon);
+  if (host.size() >= 2 && host.front() == '[' && host.back() == ']')
+    host = host.substr(1, host.size() - 2);
+  char* end = nullptr;
+  const long port = std::strtol(text.c_str() + colon + 1, &end, 10);
+  if (*end != '\0' || port < 0 || port > 65535)
+    return Status::error("--grpc: the port must be 0..65535");
+  if (host.empty()) host = "127.0.0.1";
+  if (!loopback(host) && !remote)
+    return Status::error("--grpc " + text +
+                         ": listening beyond this machine exposes the unauthenticated services; "
+                         "add --grpc-remote to do it anyway");
+  o.bind = host;
+  o.port = static_cast<int>(port);
+  return Status::ok();
+}
+
+// Acts on one operator key; returns false for a key that means nothing.
+bool on_key(int k, app::Pipeline& pipeline, app::RunControl& control, bool& estopped) {
+  namespace key = app::keys;
+  Status s = Status::ok();
+  const char* said = nullptr;
+  if ((k == key::kEstop || k == ' ') && !estopped) {
+    pipeline.trigger_estop();
+    estopped = true;
+    std::printf("\nace run: EMERGENCY STOP: the robot is stopped and commands are blocked\n");
+    return true;
+  }
+  switch (k) {
+    case key::kStartTracking:
+      pipeline.request_start();
+      return true;
+    case key::kRecord:
+      s = control.start_episode("", "");
+      said = "start episode";
+      break;
+    case key::kStopEpisode:
+      s = control.stop_episode();
+      said = "stop episode";
+      break;
+    case key::kDiscard:
+      s = control.discard_episode();
+      said = "discard episode";
+      break;
+    case key::kSuccess:
+      s = control.mark_outcome(recorder::Outcome::Success);
+      said = "mark success";
+      break;
+    case key::kFailure:
+      s = control.mark_outcome(recorder::Outcome::Failure);
+      said = "mark failure";
+      break;
+    case key::kNormal:
+    case key::kMirror:
+    case key::kBimanual: {
+      const mapping::Mode m = k == key::kNormal   ? mapping::Mode::normal
+                              : k == key::kMirror ? mapping::Mode::mirror
+                                                  : mapping::Mode::bimanual;
+      s = control.set_mode(m);
+      said = mapping::to_string(m);
+      break;
+    }
+    default:
+      return false;
+  }
+  std::printf("\nace run: key %c: %s%s%s\n", k, said, s ? "" : ": ", s ? "" : s.message().c_str());
+  std::fflush(stdout);
+  return true;
 }
 
 }  // namespace
@@ -223,6 +300,9 @@ int run(int argc, char** argv, int first) {
   for (int i = first; i < argc; ++i) {
     if (std::strcmp(argv[i], "--demo") == 0) return run_demo(argc, argv, first);
   }
+  std::vector<char*> argv_grpc = with_grpc_default(argc, argv);
+  argc = static_cast<int>(argv_grpc.size());
+  argv = argv_grpc.data();
   cli::Args args;
   if (Status s = args.parse(argc, argv, first, kOptions); !s) return fail(s.message(), 2);
   if (args.help_requested()) {
@@ -234,7 +314,9 @@ int run(int argc, char** argv, int first) {
         "in a fixed-rate control loop and a camera-rate vision loop. Without --config it runs the\n"
         "simulated rig: xArm7 + Ability hands in normal mode, the servo-bus emulator playing an\n"
         "operator's motion, scripted hands (open, pinch, fist) and the xArm mock controllers.\n"
-        "Keys: e or space = emergency stop, s = start without the gesture. docs/run.md has more.",
+        "Keys: e or space = emergency stop, s = start without the gesture, r = record an "
+        "episode,\nx = stop it, d = discard it (or the last one), y / n = mark success / "
+        "failure,\n1 / 2 / 3 = switch to normal / mirror / bimanual mode. docs/run.md has more.",
         kOptions);
     return 0;
   }
@@ -275,9 +357,31 @@ int run(int argc, char** argv, int first) {
   }
   app::Pipeline pipeline;
   if (Status s = pipeline.build(config); !s) return fail(s.message(), 1);
+  grpc_stream::ServerOptions grpc_options;
+  if (args.has("grpc")) {
+    if (Status s = parse_grpc(args.get("grpc"), args.has("grpc-remote"), grpc_options); !s)
+      return fail(s.message(), 2);
+  }
   app::RecordBridge recording;
+  app::TapOutputs tap;
   if (args.has("record")) {
-    if (Status s = recording.start(pipeline, args.get("record")); !s) return fail(s.message(), 1);
+    app::RecordOptions ro;
+    ro.folder = args.get("record");
+    ro.task = args.get("task");
+    ro.operator_name = args.get("operator");
+    ro.config_hash = app::config_hash(config, args.has("config") ? args.get("config") : "");
+    if (Status s = recording.start(pipeline, ro, tap); !s) return fail(s.message(), 1);
+  }
+  grpc_stream::HandStreamChannel stream_channel;
+  if (args.has("grpc")) tap.stream = &stream_channel;
+  if (tap.sink != nullptr || tap.stream != nullptr) {
+    if (Status s = pipeline.enable_tap(tap); !s) return fail(s.message(), 1);
+  }
+  app::RunControl control(pipeline.motion(), &recording);
+  grpc_stream::StreamServer server;
+  if (args.has("grpc")) {
+    if (Status s = server.start(grpc_options, stream_channel, &control); !s)
+      return fail(s.message(), 1);
   }
   install_stop_signal_handlers();
   std::printf(
@@ -285,11 +389,21 @@ int run(int argc, char** argv, int first) {
       config.platform.c_str(), config.source.c_str(), config.rate_hz, config.vision_rate_hz,
       config.command_rate_hz, app::to_string(config.backend),
       duration > 0 ? "running" : "running until Ctrl-C");
+  if (args.has("grpc")) {
+    std::printf("ace run: gRPC HandTrackingService and AceControl on %s\n",
+                server.address().c_str());
+  }
   if (Status s = pipeline.start(); !s) return fail(s.message(), 1);
   if (args.has("no-gesture")) pipeline.request_start();
+  if (recording.active()) (void)control.start_episode("", "");
 
   const bool tty = isatty(STDOUT_FILENO) != 0 && !args.has("quiet");
-  KeyReader keys;
+  app::TerminalKeys keys;
+  if (!args.has("no-keys")) {
+    std::string notice;
+    if (!keys.start(STDIN_FILENO, notice)) std::printf("ace run: %s\n", notice.c_str());
+  }
+  std::fflush(stdout);
   bool estopped = false;
   const Nanos t0 = monotonic_now();
   char line[512];
@@ -298,14 +412,8 @@ int run(int argc, char** argv, int first) {
     const Nanos now = monotonic_now();
     const double elapsed = static_cast<double>(now - t0) * 1e-9;
     if (duration > 0 && elapsed >= duration) break;
-    const int k = keys.key();
-    if ((k == 'e' || k == ' ') && !estopped) {
-      pipeline.trigger_estop();
-      estopped = true;
-      std::printf("\nace run: EMERGENCY STOP: the robot is stopped and commands are blocked\n");
-    } else if (k == 's') {
-      pipeline.request_start();
-    }
+    for (int k = keys.next(); k >= 0; k = keys.next()) on_key(k, pipeline, control, estopped);
+    if (recording.active()) pipeline.set_record_status(control.record_status().c_str());
     pipeline.format_status(line, sizeof line, elapsed);
     if (tty) {
       std::printf("\r%s   ", line);
@@ -317,12 +425,24 @@ int run(int argc, char** argv, int first) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   const double ran = static_cast<double>(monotonic_now() - t0) * 1e-9;
+  keys.stop();
+  server.stop();
   pipeline.stop();
-  if (args.has("record")) {
+  if (recording.active()) {
     const Status r = recording.stop();
-    std::printf("%sace run: episode %s: %llu control records%s%s\n", tty ? "\n" : "",
-                recording.path().c_str(), static_cast<unsigned long long>(recording.records()),
+    const recorder::EpisodeStatus e = recording.episodes().status();
+    std::printf("%sace run: %llu episode(s) saved in %s, last %s (%s)%s%s\n", tty ? "\n" : "",
+                static_cast<unsigned long long>(e.recorded), args.get("record").c_str(),
+                e.path.empty() ? "none" : e.path.c_str(), recorder::to_string(e.outcome),
                 r ? "" : "; ", r ? "" : r.message().c_str());
+    const char* names[] = {"control", "exo", "hand"};
+    const recorder::StreamCounts counts[] = {e.control, e.exo, e.hand};
+    for (int i = 0; i < 3; ++i) {
+      std::printf("  %-8s offered %llu, written %llu, dropped %llu\n", names[i],
+                  static_cast<unsigned long long>(counts[i].offered),
+                  static_cast<unsigned long long>(counts[i].written),
+                  static_cast<unsigned long long>(counts[i].dropped));
+    }
   }
   if (tty) std::printf("\n");
   if (stop_requested())

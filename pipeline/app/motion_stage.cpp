@@ -32,8 +32,25 @@ MotionStage::MotionStage(const RunConfig& config, MotionInputs io, AppFaults& fa
                          LatencyTelemetry& telemetry)
     : config_(config), io_(io), faults_(faults), telemetry_(telemetry) {}
 
+Status MotionStage::request_mode(mapping::Mode mode) {
+  // The run's configuration is immutable; the mapper's own copy belongs to the loop.
+  if (Status s = mapping::validate(mapping::mode_config(config_.mapping, mode)); !s)
+    return std::move(s).context(std::string("mode ") + mapping::to_string(mode));
+  // Every enabled exoskeleton arm needs the robot arm the mode routes it to.
+  for (int e = 0; e < 2; ++e) {
+    const bool enabled = e == 0 ? config_.mapping.left.enabled : config_.mapping.right.enabled;
+    const int r = static_cast<int>(mapping::robot_side(mode, static_cast<mapping::Side>(e)));
+    if (enabled && io_.command[r] == nullptr)
+      return Status::error(std::string("mode ") + mapping::to_string(mode) + ": the " +
+                           (r == 0 ? "left" : "right") + " robot arm it needs is not configured");
+  }
+  mode_request_.store(static_cast<int>(mode), std::memory_order_relaxed);
+  return Status::ok();
+}
+
 Status MotionStage::configure() {
   if (Status s = mapper_.configure(config_.mapping); !s) return std::move(s).context("mapping");
+  mode_.store(static_cast<int>(config_.mapping.mode), std::memory_order_relaxed);
   for (int r = 0; r < 2; ++r) {
     solvers_[static_cast<std::size_t>(r)] = io_.command[r] != nullptr ? io_.solver[r] : nullptr;
     if (io_.command[r] != nullptr && io_.solver[r] == nullptr) {
@@ -102,6 +119,9 @@ void MotionStage::hand_targets(int r, int e, ArmCommand& c) noexcept {
 void MotionStage::step(const CycleInfo& cycle) noexcept {
   const Nanos now = cycle.start;
   if (start_request_.exchange(false, std::memory_order_relaxed)) mapper_.request_start();
+  if (const int m = mode_request_.exchange(-1, std::memory_order_relaxed); m >= 0) {
+    mapper_.request_mode(static_cast<mapping::Mode>(m));
+  }
   const Nanos hand_stale = static_cast<Nanos>(config_.hand_stale_after_ms * 1e6);
   bool any_stale = false, any_bus = false, any_lost = false;
   for (int e = 0; e < 2; ++e) {
@@ -150,13 +170,14 @@ void MotionStage::step(const CycleInfo& cycle) noexcept {
   last_start_ = now;
   const Nanos m0 = monotonic_now();
   mapper_.step(in_, out_);
+  mode_.store(static_cast<int>(mapper_.mode()), std::memory_order_relaxed);
   telemetry_[Latency::mapping].record(now, monotonic_now() - m0);
   started_.store(out_.started, std::memory_order_relaxed);
 
   bool outside = false, unreachable = false;
   for (int r = 0; r < 2; ++r) {
     if (io_.command[r] == nullptr || !solvers_[static_cast<std::size_t>(r)]) continue;
-    const int e = driving_exo(config_.mapping.mode, r);
+    const int e = driving_exo(mapper_.mode(), r);
     ArmCommand& c = last_[static_cast<std::size_t>(r)];
     // A stale wrist sends nothing new: the robot stage's watchdog then holds the arm.
     if (!in_.exo[e].wrist_valid || !out_.arm[r].active) continue;

@@ -42,6 +42,20 @@ class MotionStage final : public Stage {
 
   // Any thread; applied at the next step (operator keys).
   void request_start() noexcept { start_request_.store(true, std::memory_order_relaxed); }
+  // Any thread, not the loop (it validates, which may allocate): a runtime mode switch,
+  // applied at the next step (ModeMapper::request_mode). Refused when the configuration or
+  // the robot arms cannot do the mode.
+  Status request_mode(mapping::Mode mode);
+  mapping::Mode mode() const noexcept {
+    return static_cast<mapping::Mode>(mode_.load(std::memory_order_relaxed));
+  }
+  // Same thread as step() (stages after this one): this cycle's inputs.
+  const WristMsg& wrist(int exo_side) const noexcept {
+    return wrist_[static_cast<std::size_t>(exo_side)];
+  }
+  const HandMsg& hand(int exo_side) const noexcept {
+    return hand_[static_cast<std::size_t>(exo_side)];
+  }
 
   const mapping::MappingOutput& last_output() const noexcept { return out_; }
   std::uint64_t outside_sphere_cycles() const noexcept { return outside_sphere_; }
@@ -67,6 +81,8 @@ class MotionStage final : public Stage {
   mapping::MappingOutput out_;
   std::array<SequenceCounter, 2> seq_;
   std::atomic<bool> start_request_{false};
+  std::atomic<int> mode_request_{-1};
+  std::atomic<int> mode_{0};
   std::atomic<bool> started_{false};
   std::uint64_t outside_sphere_ = 0;
   Nanos last_start_ = 0;

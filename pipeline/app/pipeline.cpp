@@ -258,6 +258,17 @@ SentCommandRing& Pipeline::enable_recording() {
   return *record_ring_;
 }
 
+Status Pipeline::enable_tap(const TapOutputs& outputs) {
+  if (!built_ || started_) return Status::error("tap: after build(), before start()");
+  if (tap_) return Status::error("tap: already enabled");
+  tap_ = std::make_unique<TapStage>(*motion_, outputs);
+  return control_->add(*tap_);
+}
+
+void Pipeline::set_record_status(const char* text) noexcept {
+  std::snprintf(record_status_.data(), record_status_.size(), "%s", text);
+}
+
 Status Pipeline::start() {
   if (!built_) return Status::error("pipeline not built");
   if (Status s = executive_->start(); !s) return s;
@@ -343,14 +354,16 @@ void Pipeline::format_status(char* out, std::size_t size, double elapsed) noexce
   }
   char faults[160];
   format_app_faults(faults_.active_bits(), faults, sizeof faults);
+  const char* rec = record_status_[0] != '\0' ? record_status_.data() : "off";
   std::snprintf(out, size,
                 "%6.1f s | control %6.1f Hz, period err p99 %5.1f us, overruns %llu | enc->cmd "
-                "%6.1f us | cam->hand %5.1f ms | %s | cmds %llu%s | rec %s | faults: %s",
+                "%6.1f us | cam->hand %5.1f ms | %s, %s | cmds %llu%s | rec %s | faults: %s",
                 elapsed, shown_rate, static_cast<double>(control_snapshot_.period_error_p99) * 1e-3,
                 static_cast<unsigned long long>(control_snapshot_.overruns),
                 static_cast<double>(e2e) * 1e-3, static_cast<double>(hand) * 1e-6,
-                motion_->started() ? "tracking" : "waiting for start gesture", sent,
-                stopped ? " (STOPPED)" : "", record_ring_ ? "on" : "off", faults);
+                motion_->started() ? "tracking" : "waiting for start gesture",
+                mapping::to_string(motion_->mode()), sent, stopped ? " (STOPPED)" : "", rec,
+                faults);
 }
 
 void Pipeline::print_summary(std::FILE* out) {

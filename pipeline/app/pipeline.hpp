@@ -29,6 +29,7 @@
 #include "pipeline/app/motion_stage.hpp"
 #include "pipeline/app/robot_stage.hpp"
 #include "pipeline/app/run_config.hpp"
+#include "pipeline/app/tap_stage.hpp"
 
 namespace ace::app {
 
@@ -42,6 +43,12 @@ class Pipeline {
   Status build(const RunConfig& config);
   // For the recorder: sent commands (both arms) go to this ring. Call before start().
   SentCommandRing& enable_recording();
+  // For the recorder's exoskeleton and hand streams and the gRPC stream: adds the TapStage as
+  // the control loop's last stage. Once, after build(), before start().
+  Status enable_tap(const TapOutputs& outputs);
+  // What the live status line shows about recording (keys included); same thread as
+  // format_status(). Empty: "off".
+  void set_record_status(const char* text) noexcept;
   Status start();
   void stop() noexcept;
 
@@ -75,6 +82,7 @@ class Pipeline {
     return hands_[static_cast<std::size_t>(exo_side)].get();
   }
   MotionStage& motion() noexcept { return *motion_; }
+  TapStage* tap() noexcept { return tap_.get(); }
   RobotStage* robot_stage(int robot_side) noexcept {
     return robots_[static_cast<std::size_t>(robot_side)].get();
   }
@@ -112,6 +120,8 @@ class Pipeline {
   std::array<std::unique_ptr<HandStage>, 2> hands_;
   std::unique_ptr<MotionStage> motion_;
   std::array<std::unique_ptr<RobotStage>, 2> robots_;
+  std::unique_ptr<TapStage> tap_;
+  std::array<char, 160> record_status_{};
   std::unique_ptr<Loop> control_;
   std::unique_ptr<Loop> vision_;
   std::unique_ptr<Executive> executive_;

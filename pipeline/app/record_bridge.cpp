@@ -1,14 +1,75 @@
 #include "pipeline/app/record_bridge.hpp"
 
 #include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 
 namespace ace::app {
 
-Status RecordBridge::start(Pipeline& pipeline, const std::string& path) {
+std::string file_hash(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  char buffer[4096];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    for (std::streamsize i = 0; i < in.gcount(); ++i) {
+      h ^= static_cast<unsigned char>(buffer[i]);
+      h *= 0x100000001b3ull;
+    }
+  }
+  char out[17];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+  return out;
+}
+
+std::string config_hash(const RunConfig& config, const std::string& config_file) {
+  if (!config_file.empty()) {
+    const std::string h = file_hash(config_file);
+    return h.empty() ? "unreadable " + config_file : "fnv1a64:" + h + " (" + config_file + ")";
+  }
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (char c : config.source + "/" + config.platform) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ull;
+  }
+  char out[64];
+  std::snprintf(out, sizeof out, "fnv1a64:%016llx (built-in)", static_cast<unsigned long long>(h));
+  return out;
+}
+
+std::string calibration_summary(const RunConfig& config) {
+  std::string out;
+  for (int e = 0; e < 2; ++e) {
+    const ExoArmSettings& a = config.exo[e];
+    if (!a.enabled) continue;
+    if (!out.empty()) out += "; ";
+    out += e == 0 ? "left: " : "right: ";
+    if (a.calibration.empty()) {
+      out += "none (sign +1, offset 0)";
+    } else {
+      const std::string h = file_hash(a.calibration);
+      out += a.calibration + (h.empty() ? " (unreadable)" : " fnv1a64:" + h);
+    }
+  }
+  return out.empty() ? "none (no exoskeleton arm)" : out;
+}
+
+Status RecordBridge::start(Pipeline& pipeline, const RecordOptions& options, TapOutputs& tap) {
+  if (episodes_) return Status::error("record: already started");
   pipeline_ = &pipeline;
-  recorder::EpisodeConfig e;
-  e.path = path;
+  std::error_code ec;
+  std::filesystem::create_directories(options.folder, ec);
+  if (ec || !std::filesystem::is_directory(options.folder)) {
+    return Status::error("record: cannot create the folder '" + options.folder + "'" +
+                         (ec ? " (" + ec.message() + ")" : ""));
+  }
+  const RunConfig& config = pipeline.config();
+  recorder::SessionConfig session;
+  session.folder = options.folder;
+  recorder::EpisodeConfig& e = session.episode;
   std::size_t dim = 0;
+  std::string robot_sides;
   for (int r = 0; r < 2; ++r) {
     RobotStage* s = pipeline.robot_stage(r);
     if (s == nullptr) continue;
@@ -16,17 +77,52 @@ Status RecordBridge::start(Pipeline& pipeline, const std::string& path) {
     width_[static_cast<std::size_t>(r)] = static_cast<std::size_t>(c.arm_count + c.hand_count);
     dim += width_[static_cast<std::size_t>(r)];
     trigger_arm_ = r;
+    robot_sides += std::string(robot_sides.empty() ? "" : ",") + (r == 0 ? "left" : "right");
   }
+  if (dim == 0) return Status::error("record: no robot arm to record");
   if (dim > recorder::kMaxJoints) return Status::error("record: too many joints to record");
   e.qpos_dim = dim;
   e.action_dim = dim;
-  e.metadata.platform = pipeline.config().platform;
-  e.metadata.software_version = "ace-rt";
+  std::string exo_sides, hand_sides;
+  for (int s = 0; s < 2; ++s) {
+    const char* name = s == 0 ? "left" : "right";
+    if (pipeline.exo_stage(s) != nullptr) {
+      tap.exo[static_cast<std::size_t>(s)] = true;
+      exo_sides += std::string(exo_sides.empty() ? "" : ",") + name;
+    }
+    if (pipeline.hand_stage(s) != nullptr) {
+      tap.hand[static_cast<std::size_t>(s)] = true;
+      hand_sides += std::string(hand_sides.empty() ? "" : ",") + name;
+    }
+  }
+  const std::size_t wrists = (tap.exo[0] ? 1u : 0u) + (tap.exo[1] ? 1u : 0u);
+  const std::size_t hands = (tap.hand[0] ? 1u : 0u) + (tap.hand[1] ? 1u : 0u);
+  e.exo_dim = 6 * wrists;
+  e.wrist_count = std::max<std::size_t>(wrists, 1);
+  e.record_hand = hands > 0;
+  e.hand_count = std::max<std::size_t>(hands, 1);
+  recorder::EpisodeMetadata& md = e.metadata;
+  md.platform = config.platform;
+  md.config_hash = options.config_hash;
+  md.calibration = calibration_summary(config);
+  md.operator_name = options.operator_name;
+  md.task = options.task;
+  md.software_version = kSoftwareVersion;
+  e.extra_attributes = {
+      {"robot_sides", robot_sides},
+      {"exo_sides", exo_sides.empty() ? "none" : exo_sides},
+      {"hand_sides", hand_sides.empty() ? "none" : hand_sides},
+      {"hand_source", to_string(config.hand_source)},
+      {"cameras", config.hand_source == HandSource::scripted
+                      ? "none: the hands are scripted, no camera delivers frames"
+                      : "none: this run's hand source delivers no camera frames"},
+  };
+
   recorder_ = std::make_unique<recorder::Recorder>();
   record_ = std::make_unique<recorder::ControlRecord>();
-  if (Status s = recorder_->start(e); !s) return std::move(s).context("record");
+  episodes_ = std::make_unique<recorder::EpisodeControl>(*recorder_, session);
+  tap.sink = &recorder_->sink();
   ring_ = &pipeline.enable_recording();
-  path_ = path;
   quit_.store(false);
   thread_ = std::thread([this] { run(); });
   return Status::ok();
@@ -35,7 +131,6 @@ Status RecordBridge::start(Pipeline& pipeline, const std::string& path) {
 void RecordBridge::take(const SentCommandMsg& m) {
   const int arm = m.payload.arm;
   last_[static_cast<std::size_t>(arm)] = m.payload;
-  have_[static_cast<std::size_t>(arm)] = true;
   if (arm != trigger_arm_) return;
   recorder::ControlRecord& c = *record_;
   c = recorder::ControlRecord{};
@@ -57,7 +152,7 @@ void RecordBridge::take(const SentCommandMsg& m) {
     k += w;
   }
   c.faults = pipeline_->faults().active_bits();
-  c.mode = static_cast<std::uint8_t>(pipeline_->config().mapping.mode);
+  c.mode = static_cast<std::uint8_t>(pipeline_->motion().mode());
   if (recorder_->sink().offer(c)) records_.fetch_add(1, std::memory_order_relaxed);
 }
 
@@ -78,7 +173,16 @@ Status RecordBridge::stop() {
   if (!thread_.joinable()) return Status::ok();
   quit_.store(true);
   thread_.join();
-  return recorder_->stop();
+  // Carries out what is queued and ends a running episode cleanly.
+  episodes_->wait_idle();
+  const bool recording = episodes_->status().state == recorder::EpisodeState::Recording;
+  if (recording) {
+    episodes_->stop();
+    episodes_->wait_idle();
+  }
+  const recorder::EpisodeStatus s = episodes_->status();
+  if (s.state == recorder::EpisodeState::Failed) return Status::error(s.message);
+  return Status::ok();
 }
 
 }  // namespace ace::app

@@ -34,6 +34,7 @@ ifeq ($(CROSS),)
 	    $(if $(GRPC_PY_PLUGIN),--grpc_python_out=$(GEN)/py \
 	    --plugin=protoc-gen-grpc_python=$(GRPC_PY_PLUGIN)) $<
       $(OUT)/test/grpc: | $(GRPC_PY)
+      $(OUT)/test/app: | $(GRPC_PY)
       # Kept between runs: make must not delete them as intermediates of the object rules.
       .SECONDARY: $(GEN_SRCS) $(GEN_HDRS) $(GRPC_PY)
     endif

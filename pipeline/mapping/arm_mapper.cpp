@@ -63,6 +63,8 @@ Status ArmMapper::configure(const ArmMappingConfig& arm, const MappingConfig& sh
   euro_rotation_ =
       OneEuroRotation({arm.filter.min_cutoff, arm.filter.beta_rotation, arm.filter.d_cutoff});
 
+  workspace_used_ = false;
+  hold_pose_ = initial_;
   phase_ = ArmPhase::waiting;
   pending_ = 0;
   pending_lock_ = {-1, -1, -1};
@@ -74,6 +76,7 @@ Status ArmMapper::configure(const ArmMappingConfig& arm, const MappingConfig& sh
 
 void ArmMapper::use_workspace(const WorkspaceMapping& w) {
   fixed_anchor_ = true;
+  workspace_used_ = true;
   fixed_scale_.setConstant(w.control_scale);
   fixed_operator_anchor_ = w.human_center;
   fixed_target_anchor_ = w.target_center;
@@ -101,21 +104,63 @@ void ArmMapper::begin_ramp() {
   ramp_from_ = published_;
 }
 
+void ArmMapper::anchor_start(const Pose& wrist, const Eigen::Vector3d& p) {
+  for (int i = 0; i < 3; ++i) {
+    if (locked_[i]) lock_value_[i] = wrist.position[i];
+  }
+  const Eigen::Vector3d p_start =
+      Eigen::Vector3d(locked_[0] ? lock_value_[0] : p[0], locked_[1] ? lock_value_[1] : p[1],
+                      locked_[2] ? lock_value_[2] : p[2]);
+  anchor_position_at_start(p_start);
+  operator_rotation_ = wrist.rotation;
+  target_rotation_ = initial_.rotation;
+  phase_ = ArmPhase::holding;
+  hold_count_ = 0;
+}
+
+// The new mode changes the initial pose (mirrored or not), the motion's reflection and the
+// anchoring (bimanual: the fixed contact points), so the old anchors mean nothing any more.
+// Continuity comes from the hold: from now on the output stays exactly where the robot slot
+// was (also while no wrist pose arrives), the filters restart there, and at the next wrist pose
+// the new mapping is anchored as at a start; the hold's end ramps onto it.
+void ArmMapper::request_mode(Mode mode, const ArmMappingConfig& arm, const Pose& from) {
+  mode_ = mode;
+  config_ = arm;
+  if (!workspace_used_) {
+    fixed_scale_ = arm.position_scale;
+    fixed_operator_anchor_ = arm.contact_operator_point;
+    fixed_target_anchor_ = arm.contact_target_point;
+  }
+  Pose initial;
+  initial.position = config_.initial_position;
+  initial.rotation = config_.initial_rotation;
+  initial_ = mode_ == Mode::mirror ? mirror_pose(initial) : initial;
+  fixed_anchor_ = workspace_used_ || mode_ == Mode::bimanual;
+  published_ = from;
+  hold_pose_ = from;
+  smoother_.reset();
+  euro_position_.reset();
+  euro_rotation_.reset();
+  ramping_ = false;
+  if (phase_ != ArmPhase::waiting) phase_ = ArmPhase::clutched;  // held until anchored
+  pending_ |= kSwitchMode;
+}
+
+void ArmMapper::switch_mode(const Pose& wrist, const Eigen::Vector3d& p) {
+  if (phase_ == ArmPhase::waiting) {
+    begin_ramp();  // onto the new mode's initial pose, still waiting for the start
+    return;
+  }
+  anchor_start(wrist, p);
+}
+
 void ArmMapper::apply_requests(const Pose& wrist, const Eigen::Vector3d& p) {
   const std::uint32_t r = pending_;
   pending_ = 0;
+  if (r & kSwitchMode) switch_mode(wrist, p);
   if ((r & kStart) && phase_ == ArmPhase::waiting) {
-    for (int i = 0; i < 3; ++i) {
-      if (locked_[i]) lock_value_[i] = wrist.position[i];
-    }
-    const Eigen::Vector3d p_start =
-        Eigen::Vector3d(locked_[0] ? lock_value_[0] : p[0], locked_[1] ? lock_value_[1] : p[1],
-                        locked_[2] ? lock_value_[2] : p[2]);
-    anchor_position_at_start(p_start);
-    operator_rotation_ = wrist.rotation;
-    target_rotation_ = initial_.rotation;
-    phase_ = ArmPhase::holding;
-    hold_count_ = 0;
+    hold_pose_ = initial_;
+    anchor_start(wrist, p);
   }
   if ((r & kClutchRelease) && phase_ == ArmPhase::tracking) {
     phase_ = ArmPhase::clutched;
@@ -232,6 +277,7 @@ void ArmMapper::step(const Pose& wrist, double dt, ArmTarget& out) noexcept {
     case ArmPhase::holding:
       if (hold_count_ < hold_cycles_) {
         ++hold_count_;
+        raw = hold_pose_;
         break;
       }
       // End of the hold: ramp from the held pose onto the mapped one instead of stepping.

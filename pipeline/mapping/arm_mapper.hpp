@@ -62,12 +62,20 @@ class ArmMapper {
   // The current wrist position maps to the initial position (or the fixed anchor), ramped.
   void request_remap_position() { pending_ |= kRemapPosition; }
   void request_axis_lock(int axis, bool locked);
+  // Runtime mode switch with the arm's configuration in that mode (mode_config()): the arm
+  // continues from `from` (target frame: the pose its new robot slot had), holds there, anchors
+  // the new mode's mapping at its next wrist pose (as a start does) and ramps onto it.
+  // Allocation-free.
+  void request_mode(Mode mode, const ArmMappingConfig& arm, const Pose& from);
 
   void step(const Pose& wrist, double dt, ArmTarget& out) noexcept;
   // No wrist pose this cycle: repeats the previous target, flagged input_rejected.
   void hold(ArmTarget& out) const noexcept;
 
   ArmPhase phase() const { return phase_; }
+  Mode mode() const { return mode_; }
+  // Target frame: the last output.
+  const Pose& published() const { return published_; }
 
  private:
   enum : std::uint32_t {
@@ -76,8 +84,10 @@ class ArmMapper {
     kClutchRelease = 1u << 2,
     kRemapRotation = 1u << 3,
     kRemapPosition = 1u << 4,
+    kSwitchMode = 1u << 5,
   };
-
+  void switch_mode(const Pose& wrist, const Eigen::Vector3d& p);
+  void anchor_start(const Pose& wrist, const Eigen::Vector3d& p);
   void apply_requests(const Pose& wrist, const Eigen::Vector3d& p);
   void anchor_position_at_start(const Eigen::Vector3d& p);
   void begin_ramp();
@@ -97,6 +107,10 @@ class ArmMapper {
   std::uint32_t pending_ = 0;
   std::array<int, 3> pending_lock_ = {-1, -1, -1};  // -1 none, 0 unlock, 1 lock
   int hold_count_ = 0;
+  Pose hold_pose_;  // target frame: where the holding phase holds
+  Mode pending_mode_ = Mode::normal;
+  Pose switch_from_;
+  bool workspace_used_ = false;
 
   Pose initial_;  // target frame
   Eigen::Vector3d scale_ = Eigen::Vector3d::Ones();

@@ -34,6 +34,13 @@ struct MappingOutput {
 // The robot arm an exoskeleton arm drives.
 Side robot_side(Mode mode, Side exo);
 
+// The configuration a runtime switch from `configured` into `mode` uses. The robot-side values
+// of an arm (initial pose, safety sphere, position box, bimanual contact target) belong to the
+// robot arm it drives, so an exoskeleton arm that changes robot arm (mirror) takes those of the
+// arm that drove that robot arm before, turned into the new mode's frame; the operator-side
+// values (scales, rotation limits and offset, filter, gripper, locks) stay with the arm.
+MappingConfig mode_config(const MappingConfig& configured, Mode mode);
+
 class ModeMapper {
  public:
   Status configure(const MappingConfig& config);
@@ -47,6 +54,13 @@ class ModeMapper {
   void request_remap_rotation();
   void request_remap_position();
   void request_axis_lock(int axis, bool locked);
+  // Checks that mode_config(configuration, mode) is valid (initial poses inside the safety
+  // sphere, bimanual contact points, both arms for bimanual). May allocate: not from the loop.
+  Status check_mode(Mode mode) const;
+  // Runtime switch at the next step (after check_mode): each arm holds where its new robot
+  // slot was, re-anchors in the new mode and ramps onto it (ArmMapper::request_mode).
+  void request_mode(Mode mode);
+  Mode mode() const { return config_.mode; }
 
   void step(const MappingInput& in, MappingOutput& out) noexcept;
 
@@ -57,6 +71,10 @@ class ModeMapper {
   bool configured_ = false;
   bool started_ = false;
   bool start_requested_ = false;
+  bool mode_requested_ = false;
+  Mode requested_mode_ = Mode::normal;
+  MappingConfig base_;             // as configured
+  MappingConfig mode_configs_[3];  // mode_config(base_, mode), by Mode
   ArmMapper arms_[2];  // indexed by exoskeleton side
   GripperMapper grippers_[2];
   StartGesture gesture_;

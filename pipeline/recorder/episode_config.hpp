@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "firmware_like/clock.hpp"
@@ -31,16 +32,21 @@ using WriteFaultHook = std::function<int(std::size_t bytes)>;
 
 struct EpisodeConfig {
   std::string path;
-  bool overwrite = false;      // replace an existing file (otherwise refuse)
-  std::size_t qpos_dim = 7;    // N of /observations/qpos
-  std::size_t action_dim = 7;  // M of /action
-  std::size_t exo_dim = 0;     // joints of /ace/exo_joints; 0 records no exo stream
-  bool record_hand = false;    // /ace/hand_keypoints
+  bool overwrite = false;       // replace an existing file (otherwise refuse)
+  std::size_t qpos_dim = 7;     // N of /observations/qpos
+  std::size_t action_dim = 7;   // M of /action
+  std::size_t exo_dim = 0;      // joints of /ace/exo_joints; 0 records no exo stream
+  std::size_t wrist_count = 1;  // wrist poses per exo row: 1 (T_e x 7) or 2 (T_e x 2 x 7)
+  bool record_hand = false;     // /ace/hand_keypoints
+  std::size_t hand_count = 1;   // hands per hand row: T_h x 21*hand_count x 3
   std::vector<CameraSpec> cameras;
   // 0 stores raw H x W x 3 frames; 1..100 stores every frame as a JPEG of that quality
   // (one variable-length uint8 row per frame, root attribute compress = 1, as ALOHA does).
   int jpeg_quality = 0;
   EpisodeMetadata metadata;
+  // Further root string attributes, e.g. which sides the streams hold or why there are no
+  // camera frames.
+  std::vector<std::pair<std::string, std::string>> extra_attributes;
   Nanos flush_interval = kNanosPerSecond;  // most data a crash can lose
   WriteFaultHook fault_hook;
 };

@@ -221,6 +221,9 @@ Status validate(const EpisodeConfig& c) {
     return Status::error("qpos and action widths must be 1.." + std::to_string(kMaxJoints));
   if (c.exo_dim > kMaxExoJoints)
     return Status::error("exo_dim must be at most " + std::to_string(kMaxExoJoints));
+  if (c.wrist_count < 1 || c.wrist_count > kMaxWrists || c.hand_count < 1 ||
+      c.hand_count > kMaxHands)
+    return Status::error("wrist_count and hand_count must be 1.." + std::to_string(kMaxWrists));
   if (c.cameras.size() > kMaxCameras)
     return Status::error("at most " + std::to_string(kMaxCameras) + " cameras");
   if (c.jpeg_quality < 0 || c.jpeg_quality > 100)
@@ -313,14 +316,16 @@ Status EpisodeFile::create_file(const EpisodeConfig& config, Nanos start_monoton
     s = add_series(m.exo_joints, ace.get(), "/ace", "exo_joints", H5T_NATIVE_DOUBLE,
                    {config.exo_dim}, kExoChunk);
     if (s)
-      s = add_series(m.wrist_pose, ace.get(), "/ace", "wrist_pose", H5T_NATIVE_DOUBLE, {7},
+      s = add_series(m.wrist_pose, ace.get(), "/ace", "wrist_pose", H5T_NATIVE_DOUBLE,
+                     config.wrist_count == 1 ? std::vector<hsize_t>{7}
+                                             : std::vector<hsize_t>{config.wrist_count, 7},
                      kExoChunk);
     if (s)
       s = add_series(m.exo_t, stamps.get(), "/timestamps", "exo", H5T_NATIVE_INT64, {}, kExoChunk);
   }
   if (s && config.record_hand) {
     s = add_series(m.keypoints, ace.get(), "/ace", "hand_keypoints", H5T_NATIVE_FLOAT,
-                   {kHandKeypoints, 3}, kHandChunk);
+                   {kHandKeypoints * config.hand_count, 3}, kHandChunk);
     if (s)
       s = add_series(m.hand_t, stamps.get(), "/timestamps", "hand", H5T_NATIVE_INT64, {},
                      kHandChunk);
@@ -345,19 +350,26 @@ Status EpisodeFile::create_file(const EpisodeConfig& config, Nanos start_monoton
   if (!s) return std::move(s).context(config.path);
 
   const EpisodeMetadata& md = config.metadata;
-  bool ok = write_string_attribute(f, "format", "ace-episode") &&
-            write_int_attribute(f, "format_version", 1) &&
-            write_string_attribute(f, "platform", md.platform) &&
-            write_string_attribute(f, "config_hash", md.config_hash) &&
-            write_string_attribute(f, "calibration", md.calibration) &&
-            write_string_attribute(f, "operator", md.operator_name) &&
-            write_string_attribute(f, "task", md.task) &&
-            write_string_attribute(f, "software_version", md.software_version) &&
-            write_string_attribute(f, "start_time", utc_now_iso8601()) &&
-            write_int_attribute(f, "start_monotonic_ns", start_monotonic) &&
-            write_string_attribute(f, "outcome", to_string(Outcome::Unknown)) &&
-            // ACT/ALOHA loaders read these two.
-            write_int_attribute(f, "sim", 0) && write_int_attribute(f, "compress", jpeg ? 1 : 0);
+  bool ok =
+      write_string_attribute(f, "format", "ace-episode") &&
+      write_int_attribute(f, "format_version", 1) &&
+      write_string_attribute(f, "platform", md.platform) &&
+      write_string_attribute(f, "config_hash", md.config_hash) &&
+      write_string_attribute(f, "calibration", md.calibration) &&
+      write_string_attribute(f, "operator", md.operator_name) &&
+      write_string_attribute(f, "task", md.task) &&
+      write_string_attribute(f, "software_version", md.software_version) &&
+      write_int_attribute(f, "wrists",
+                          config.exo_dim > 0 ? static_cast<std::int64_t>(config.wrist_count) : 0) &&
+      write_int_attribute(f, "hands",
+                          config.record_hand ? static_cast<std::int64_t>(config.hand_count) : 0) &&
+      write_string_attribute(f, "start_time", utc_now_iso8601()) &&
+      write_int_attribute(f, "start_monotonic_ns", start_monotonic) &&
+      write_string_attribute(f, "outcome", to_string(Outcome::Unknown)) &&
+      // ACT/ALOHA loaders read these two.
+      write_int_attribute(f, "sim", 0) && write_int_attribute(f, "compress", jpeg ? 1 : 0);
+  for (const auto& [key, value] : config.extra_attributes)
+    ok = ok && write_string_attribute(f, key.c_str(), value);
   if (!ok) return Status::error("cannot write the attributes of '" + config.path + "'");
   out.reset(new EpisodeFile(std::move(impl)));
   return out->flush();

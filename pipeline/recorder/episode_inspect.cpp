@@ -170,7 +170,9 @@ void check_stream(hid_t file, const std::string& name, EpisodeReport& r) {
     check_member(file, {"/ace/faults", 1, 0, H5T_INTEGER}, s.rows, false, r);
   } else if (name == "exo") {
     check_member(file, {"/ace/exo_joints", 2, 0, H5T_FLOAT}, s.rows, true, r);
-    check_member(file, {"/ace/wrist_pose", 2, 7, H5T_FLOAT}, s.rows, true, r);
+    // One wrist: T x 7; two (attribute wrists = 2): T x 2 x 7.
+    const int rank = read_int_attribute(file, "wrists").value_or(1) == 2 ? 3 : 2;
+    check_member(file, {"/ace/wrist_pose", rank, 7, H5T_FLOAT}, s.rows, true, r);
   } else if (name == "hand") {
     check_member(file, {"/ace/hand_keypoints", 3, 3, H5T_FLOAT}, s.rows, true, r);
   } else {

@@ -13,6 +13,8 @@ namespace ace::recorder {
 constexpr std::size_t kMaxJoints = 32;
 constexpr std::size_t kMaxExoJoints = 16;
 constexpr std::size_t kHandKeypoints = 21;
+constexpr std::size_t kMaxWrists = 2;  // exoskeleton arms, left first
+constexpr std::size_t kMaxHands = 2;   // hands (cameras of the hand stream), left first
 constexpr std::size_t kMaxCameras = 4;
 constexpr std::size_t kMaxImageWidth = 640;
 constexpr std::size_t kMaxImageHeight = 480;
@@ -29,17 +31,19 @@ struct ControlRecord {
   std::uint8_t mode = 0;
 };
 
-// Exoskeleton reading and the wrist pose computed from it (xyz in metres, quaternion w x y z).
+// Exoskeleton reading and the wrist pose computed from it (xyz in metres, quaternion w x y z),
+// one 7-value block per exoskeleton arm (EpisodeConfig::wrist_count), left first.
 struct ExoRecord {
   Nanos stamp_ns = 0;
   double exo_joints[kMaxExoJoints] = {};
-  double wrist_pose[7] = {};
+  double wrist_pose[kMaxWrists * 7] = {};
 };
 
-// Hand keypoints in the wrist frame (metres).
+// Hand keypoints in the wrist frame (metres), 21 rows per hand (EpisodeConfig::hand_count),
+// left first; a hand not seen in its frame is NaN.
 struct HandRecord {
   Nanos stamp_ns = 0;
-  float keypoints[kHandKeypoints][3] = {};
+  float keypoints[kMaxHands * kHandKeypoints][3] = {};
 };
 
 // One RGB frame, row-major H x W x 3; only the first H*W*3 bytes are meaningful.

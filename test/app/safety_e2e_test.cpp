@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "pipeline/app/pipeline.hpp"
@@ -295,23 +296,25 @@ void teardown() override {
 ;
 
 TEST(Recording, SentCommandsBecomeAnEpisode) {
-  const std::string path = "/tmp/ace-run-record-test-" + std::to_string(::getpid()) + ".h5";
-  std::remove(path.c_str());
+  const std::string dir = "/tmp/ace-run-record-test-" + std::to_string(::getpid());
+  std::filesystem::remove_all(dir);
   app::Pipeline p;
   CHECK(p.build(fast_rig()).is_ok());
   app::RecordBridge bridge;
-  const Status s = bridge.start(p, path);
+  app::TapOutputs tap;
+  const Status s = bridge.start(p, {dir, "", "", ""}, tap);
   if (!s) FAIL(s.message().c_str());
+  CHECK(p.enable_tap(tap).is_ok());
   CHECK(p.start().is_ok());
+  bridge.episodes().start();
   sleep_ms(500);
   p.stop();
   CHECK(bridge.stop().is_ok());
-  CHECK(bridge.records() > 50);
+  CHECK(bridge.control_rows() > 50);
   // One record per command of the right arm.
-  CHECK(bridge.records() <= p.robot_stage(1)->sent());
+  CHECK(bridge.control_rows() <= p.robot_stage(1)->sent());
   LONGS_EQUAL(0, p.ring_drops());
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  CHECK(f != nullptr);
-  if (f != nullptr) std::fclose(f);
-  std::remove(path.c_str());
+  LONGS_EQUAL(0, p.allocations_after_start());
+  CHECK(std::filesystem::exists(dir + "/episode_0.hdf5"));
+  std::filesystem::remove_all(dir);
 }
