@@ -75,7 +75,7 @@ class ModeMapper {
   Mode requested_mode_ = Mode::normal;
   MappingConfig base_;             // as configured
   MappingConfig mode_configs_[3];  // mode_config(base_, mode), by Mode
-  ArmMapper arms_[2];  // indexed by exoskeleton side
+  ArmMapper arms_[2];              // indexed by exoskeleton side
   GripperMapper grippers_[2];
   StartGesture gesture_;
 };
