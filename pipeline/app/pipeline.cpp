@@ -355,15 +355,15 @@ void Pipeline::format_status(char* out, std::size_t size, double elapsed) noexce
   char faults[160];
   format_app_faults(faults_.active_bits(), faults, sizeof faults);
   const char* rec = record_status_[0] != '\0' ? record_status_.data() : "off";
-  std::snprintf(out, size,
-                "%6.1f s | control %6.1f Hz, period err p99 %5.1f us, overruns %llu | enc->cmd "
-                "%6.1f us | cam->hand %5.1f ms | %s, %s | cmds %llu%s | rec %s | faults: %s",
-                elapsed, shown_rate, static_cast<double>(control_snapshot_.period_error_p99) * 1e-3,
-                static_cast<unsigned long long>(control_snapshot_.overruns),
-                static_cast<double>(e2e) * 1e-3, static_cast<double>(hand) * 1e-6,
-                motion_->started() ? "tracking" : "waiting for start gesture",
-                mapping::to_string(motion_->mode()), sent, stopped ? " (STOPPED)" : "", rec,
-                faults);
+  std::snprintf(
+      out, size,
+      "%6.1f s | control %6.1f Hz, period err p99 %5.1f us, overruns %llu | enc->cmd "
+      "%6.1f us | cam->hand %5.1f ms | %s, %s [1/2/3] | cmds %llu%s | rec %s | faults: %s",
+      elapsed, shown_rate, static_cast<double>(control_snapshot_.period_error_p99) * 1e-3,
+      static_cast<unsigned long long>(control_snapshot_.overruns), static_cast<double>(e2e) * 1e-3,
+      static_cast<double>(hand) * 1e-6,
+      motion_->started() ? "tracking" : "waiting for start gesture",
+      mapping::to_string(motion_->mode()), sent, stopped ? " (STOPPED)" : "", rec, faults);
 }
 
 void Pipeline::print_summary(std::FILE* out) {

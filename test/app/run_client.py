@@ -34,12 +34,14 @@ def main():
             wrists.add((name, round(m.m03, 4), round(m.m13, 4), round(m.m23, 4),
                         len(hand.skeleton.jointMatrices)))
         received += 1
-        if received >= args.count:
+        # At least one second: on a loaded machine the exoskeleton can go stale (the arm holds)
+        # for a while, and the stream then repeats the held pose.
+        if received >= args.count and time.monotonic() - t0 >= 1.0:
             break
     rate = received / max(time.monotonic() - t0, 1e-9)
     joints = sorted({w[-1] for w in wrists})
-    print("stream received %d at %.0f Hz, distinct wrists %d, joints %s" % (
-        received, rate, len(wrists), joints))
+    print("stream received %d (>= %d) at %.0f Hz, distinct wrists %d, joints %s" % (
+        received, args.count, rate, len(wrists), joints))
 
     def call(method, request, reply=cpb.Reply):
         return channel.unary_unary(
@@ -67,10 +69,10 @@ def main():
     r = call("StartEpisode", cpb.StartRequest(task="stack cups", operator_name="bob"))
     print("start accepted=%s" % r.accepted)
     print("status1 " + wait_state("RECORDING"))
-    time.sleep(0.5)
+    time.sleep(0.3)
     r = call("SetMode", cpb.ModeRequest(mode=cpb.MIRROR))
     print("mode accepted=%s message=%s" % (r.accepted, r.message))
-    time.sleep(0.8)
+    time.sleep(0.4)
     print("status2 " + status())
     r = call("MarkOutcome", cpb.MarkRequest(outcome=cpb.SUCCESS))
     print("mark accepted=%s" % r.accepted)

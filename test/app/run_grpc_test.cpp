@@ -74,7 +74,7 @@ TEST(RunGrpc, PythonClientStreamsAndControlsARunningPipeline) {
   const std::string& out = child.output();
   const std::size_t at = out.find("AceControl on ") + 14;
   const std::string address = out.substr(at, out.find('\n', at) - at);
-  ace::app_test::sleep_ms(1000);  // past the start's hold and ramp: the arms follow the operator
+  ace::app_test::sleep_ms(300);  // past the start's hold and ramp: the arms follow the operator
   std::string client;
   const int rc = run_command(
       python + " test/app/run_client.py --gen build/gen/py --address " + address, client);
@@ -84,7 +84,7 @@ TEST(RunGrpc, PythonClientStreamsAndControlsARunningPipeline) {
   if (exit_code != 0) FAIL(child.output().c_str());
   // Live data: both hands with 25 joints, the wrists moving with the operator (more than one
   // distinct pose per hand).
-  expect(client, "stream received 200");
+  expect(client, "(>= 200) at");
   expect(client, "joints [25]");
   const std::size_t w = client.find("distinct wrists ");
   CHECK_TRUE(w != std::string::npos);

@@ -54,14 +54,14 @@ TEST(RunModeSwitch, NoCommandStepAboveTheVelocityLimitAcrossSwitches) {
   app::RunConfig c = app::default_run_config();
   c.backend = app::BackendKind::sim;
   c.command_rate_hz = 1000.0;
-  c.mapping.hold_cycles = 100;
-  c.mapping.ramp_cycles = 800;
+  c.mapping.hold_cycles = 50;
+  c.mapping.ramp_cycles = 400;
   c.telemetry_file.clear();
   auto p = std::make_unique<app::Pipeline>();
   CHECK_TRUE(p->build(c).is_ok());
   CHECK_TRUE(p->start().is_ok());
   p->request_start();
-  for (int i = 0; i < 400 && !(p->motion().started() && p->sim_arm(1)->commands() > 1500); ++i)
+  for (int i = 0; i < 400 && !(p->motion().started() && p->sim_arm(1)->commands() > 500); ++i)
     sleep_ms(5);
   CHECK_TRUE(p->motion().started());
   const app::LoggedBackend& left = *p->sim_arm(0);
@@ -70,7 +70,7 @@ TEST(RunModeSwitch, NoCommandStepAboveTheVelocityLimitAcrossSwitches) {
     const std::uint64_t before = right.commands();
     const Status s = p->motion().request_mode(m);
     if (!s) FAIL(s.message().c_str());
-    sleep_ms(1300);  // hold 0.1 s + ramp 0.8 s at 1 kHz, with margin for a loaded machine
+    sleep_ms(700);  // hold 0.05 s + ramp 0.4 s at 1 kHz, with margin for a loaded machine
     CHECK_TRUE(p->motion().mode() == m);
     const std::size_t n = static_cast<std::size_t>(
         std::min<std::uint64_t>(right.commands() - before, app::LoggedBackend::kLog));
