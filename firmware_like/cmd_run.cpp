@@ -178,8 +178,8 @@ constexpr cli::Option kOptions[] = {
      "record episodes to DIR/episode_<n>.hdf5 (every stream; the first starts at once, keys "
      "and gRPC start more)",
      nullptr},
-    {"task", "TEXT", "task name stored with the episodes", ""},
-    {"operator", "NAME", "operator name stored with the episodes", ""},
+    {"task", "TEXT", "task name stored with the episodes", nullptr},
+    {"operator", "NAME", "operator name stored with the episodes", nullptr},
     {"grpc", "HOST:PORT",
      "serve the HandTrackingService and AceControl (HOST:PORT optional: 127.0.0.1:12345)", nullptr},
     {"grpc-remote", nullptr,

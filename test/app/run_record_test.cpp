@@ -59,8 +59,8 @@ void teardown() override {
 TEST(RunRecord, EveryStreamAndTheMetadata) {
   ace::recorder::test::TempDir dir;
   RunChild child;
-  CHECK_TRUE(child.start({"--duration", "1.2", "--no-gesture", "--quiet", "--record", dir.file("eps"),
-                          "--task", "pour water", "--operator", "alice"},
+  CHECK_TRUE(child.start({"--duration", "1.2", "--no-gesture", "--quiet", "--record",
+                          dir.file("eps"), "--task", "pour water", "--operator", "alice"},
                          false));
   const int rc = child.wait_exit(15);
   if (rc != 0) FAIL(child.output().c_str());
