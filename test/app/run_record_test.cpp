@@ -18,22 +18,24 @@ using ace::app_test::sleep_ms;
 
 namespace {
 
-std::string attribute(const ace::recorder::EpisodeReport& r, const std::string& name) {
+[[maybe_unused]] std::string attribute(const ace::recorder::EpisodeReport& r,
+                                       const std::string& name) {
   for (const auto& [k, v] : r.attributes) {
     if (k == name) return v;
   }
   return "<missing>";
 }
 
-const ace::recorder::StreamSummary* stream(const ace::recorder::EpisodeReport& r,
-                                           const std::string& name) {
+[[maybe_unused]] const ace::recorder::StreamSummary* stream(const ace::recorder::EpisodeReport& r,
+                                                            const std::string& name) {
   for (const auto& s : r.streams) {
     if (s.name == name) return &s;
   }
   return nullptr;
 }
 
-std::vector<std::uint64_t> shape(const ace::recorder::EpisodeReport& r, const std::string& path) {
+[[maybe_unused]] std::vector<std::uint64_t> shape(const ace::recorder::EpisodeReport& r,
+                                                  const std::string& path) {
   for (const auto& d : r.datasets) {
     if (d.path == path) return d.shape;
   }
@@ -56,6 +58,8 @@ void teardown() override {
 }
 ;
 
+// Episodes need HDF5 (absent from the cross sysroot).
+#if __has_include(<hdf5.h>)
 TEST(RunRecord, EveryStreamAndTheMetadata) {
   ace::recorder::test::TempDir dir;
   RunChild child;
@@ -150,6 +154,8 @@ TEST(RunRecord, KeysDriveTheEpisodesAndTheTerminalIsRestored) {
   STRCMP_EQUAL("failure", attribute(r1, "outcome").c_str());
   CHECK_FALSE(std::filesystem::exists(dir.file("eps/episode_2.hdf5")));
 }
+
+#endif
 
 TEST(RunRecord, AFatalSignalRestoresTheTerminal) {
   ace::recorder::test::TempDir dir;
