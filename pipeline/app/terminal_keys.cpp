@@ -11,10 +11,12 @@ namespace ace::app {
 
 namespace {
 
-// One terminal in raw mode per process; the signal handler reads these.
-volatile std::sig_atomic_t g_raw = 0;
+// One terminal in raw mode per process; the signal handlers read these.
+volatile std::sig_atomic_t g_raw = 0;   // the terminal is in raw mode now
+volatile std::sig_atomic_t g_want = 0;  // keys are on: raw mode again after a job-control stop
 int g_fd = -1;
 termios g_saved{};
+termios g_raw_settings{};
 
 constexpr int kFatalSignals[] = {SIGSEGV, SIGABRT, SIGBUS, SIGFPE, SIGILL, SIGQUIT, SIGHUP};
 
@@ -35,12 +37,36 @@ extern "C" void restore_at_exit() {
   restore_terminal();
 }
 
+extern "C" void on_continue(int);
+
+// Ctrl-Z: the shell gets its terminal back as it was; SIGCONT puts raw mode back.
+extern "C" void on_terminal_stop(int) {
+  restore_terminal();
+  std::signal(SIGTSTP, SIG_DFL);
+  std::raise(SIGTSTP);  // delivered when this handler returns: the process stops
+}
+
+extern "C" void on_continue(int) {
+  struct sigaction sa {};
+  sa.sa_handler = on_terminal_stop;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGTSTP, &sa, nullptr);
+  if (g_want != 0 && g_raw == 0 && tcgetpgrp(g_fd) == getpgrp()) {
+    if (tcsetattr(g_fd, TCSANOW, &g_raw_settings) == 0) g_raw = 1;
+  }
+}
+
 }  // namespace
 
 bool TerminalKeys::start(int fd, std::string& notice) {
   if (thread_.joinable()) return true;
   if (isatty(fd) == 0) {
     notice = "keys disabled: stdin is not a terminal";
+    return false;
+  }
+  // A background job changing the terminal would be stopped (SIGTTOU).
+  if (tcgetpgrp(fd) != getpgrp()) {
+    notice = "keys disabled: not the terminal's foreground job";
     return false;
   }
   termios saved{};
@@ -57,17 +83,23 @@ bool TerminalKeys::start(int fd, std::string& notice) {
     sa.sa_handler = on_fatal_signal;
     sigemptyset(&sa.sa_mask);
     for (int sig : kFatalSignals) sigaction(sig, &sa, nullptr);
+    sa.sa_handler = on_terminal_stop;
+    sigaction(SIGTSTP, &sa, nullptr);
+    sa.sa_handler = on_continue;
+    sigaction(SIGCONT, &sa, nullptr);
     hooks_installed = true;
   }
   termios raw = saved;
   raw.c_lflag &= static_cast<tcflag_t>(~(ICANON | ECHO));
   raw.c_cc[VMIN] = 0;
   raw.c_cc[VTIME] = 0;
+  g_raw_settings = raw;
   if (tcsetattr(fd, TCSANOW, &raw) != 0) {
     notice = "keys disabled: cannot set the terminal to raw mode";
     return false;
   }
   g_raw = 1;
+  g_want = 1;
   fd_ = fd;
   quit_.store(false);
   thread_ = std::thread([this] { run(); });
@@ -95,6 +127,7 @@ void TerminalKeys::stop() noexcept {
     quit_.store(true);
     thread_.join();
   }
+  g_want = 0;
   restore_terminal();
 }
 

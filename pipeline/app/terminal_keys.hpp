@@ -6,8 +6,9 @@
 // The terminal's settings are restored on every way out: stop() and the destructor, normal
 // exit (atexit), and the fatal signals (SIGSEGV, SIGABRT, SIGBUS, SIGFPE, SIGILL, SIGQUIT,
 // SIGHUP), whose handler restores the settings and re-raises the signal. SIGINT and SIGTERM
-// end `ace run` through its stop flag and so through stop(). Without a terminal on stdin the
-// keys are off and start() says so.
+// end `ace run` through its stop flag and so through stop(). Ctrl-Z (SIGTSTP) hands the shell
+// its terminal back as it was, SIGCONT puts raw mode back. Without a terminal on stdin, or as
+// a background job, the keys are off and start() says so.
 
 #include <atomic>
 #include <string>

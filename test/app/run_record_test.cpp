@@ -172,3 +172,23 @@ TEST(RunRecord, AFatalSignalRestoresTheTerminal) {
   CHECK_TRUE(child.terminal(after));
   CHECK_FALSE(raw_mode(after));
 }
+
+TEST(RunRecord, JobControlStopHandsTheTerminalBack) {
+  RunChild child;
+  CHECK_TRUE(child.start({"--duration", "10", "--no-gesture"}, true));
+  CHECK_TRUE(child.wait_for("running", 10));
+  sleep_ms(300);
+  termios t{};
+  child.signal(SIGTSTP);  // Ctrl-Z
+  sleep_ms(300);
+  CHECK_TRUE(child.terminal(t));
+  CHECK_FALSE(raw_mode(t));
+  child.signal(SIGCONT);  // fg
+  sleep_ms(300);
+  CHECK_TRUE(child.terminal(t));
+  CHECK_TRUE(raw_mode(t));
+  child.signal(SIGINT);
+  CHECK_EQUAL(0, child.wait_exit(10));
+  CHECK_TRUE(child.terminal(t));
+  CHECK_FALSE(raw_mode(t));
+}
