@@ -178,6 +178,8 @@ constexpr cli::Option kOptions[] = {
      "record episodes to DIR/episode_<n>.hdf5 (every stream; the first starts at once, keys "
      "and gRPC start more)",
      nullptr},
+    {"record-wait", nullptr,
+     "with --record: the first episode waits for the r key or gRPC StartEpisode", nullptr},
     {"task", "TEXT", "task name stored with the episodes", nullptr},
     {"operator", "NAME", "operator name stored with the episodes", nullptr},
     {"grpc", "HOST:PORT",
@@ -395,7 +397,7 @@ int run(int argc, char** argv, int first) {
   }
   if (Status s = pipeline.start(); !s) return fail(s.message(), 1);
   if (args.has("no-gesture")) pipeline.request_start();
-  if (recording.active()) (void)control.start_episode("", "");
+  if (recording.active() && !args.has("record-wait")) (void)control.start_episode("", "");
 
   const bool tty = isatty(STDOUT_FILENO) != 0 && !args.has("quiet");
   app::TerminalKeys keys;

@@ -160,9 +160,10 @@ TEST(RunRecord, KeysDriveTheEpisodesAndTheTerminalIsRestored) {
 TEST(RunRecord, AFatalSignalRestoresTheTerminal) {
   ace::recorder::test::TempDir dir;
   RunChild child;
-  CHECK_TRUE(child.start({"--duration", "10", "--no-gesture"}, true));
+  CHECK_TRUE(child.start(
+      {"--duration", "10", "--no-gesture", "--record", dir.file("eps"), "--record-wait"}, true));
   CHECK_TRUE(child.wait_for("running", 10));
-  sleep_ms(300);
+  CHECK_TRUE(child.wait_for("rec idle, 0 saved [r record", 5));  // waits for the r key
   termios before{};
   CHECK_TRUE(child.terminal(before));
   CHECK_TRUE(raw_mode(before));
@@ -171,6 +172,7 @@ TEST(RunRecord, AFatalSignalRestoresTheTerminal) {
   termios after{};
   CHECK_TRUE(child.terminal(after));
   CHECK_FALSE(raw_mode(after));
+  CHECK_FALSE(std::filesystem::exists(dir.file("eps/episode_0.hdf5")));
 }
 
 TEST(RunRecord, JobControlStopHandsTheTerminalBack) {
