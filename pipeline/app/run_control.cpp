@@ -10,69 +10,41 @@ namespace {
 const Status kNotRecording =
     Status::error("recording is off: start ace run with --record DIR to record episodes");
 
-void add_counts(const recorder::StreamCounts& c, grpc_stream::ControlStatus& s) {
-  s.frames_written += c.written;
-  s.frames_dropped += c.dropped;
-}
-
 }  // namespace
 
-recorder::EpisodeControl* RunControl::episodes() noexcept {
-  return recording_ != nullptr && recording_->active() ? &recording_->episodes() : nullptr;
+RunControl::RunControl(MotionStage& motion, RecordBridge* recording)
+    : motion_(motion), recording_(recording) {
+  if (recording_ == nullptr || !recording_->active()) return;
+  grpc_stream::ModeHooks hooks;
+  hooks.set_mode = [this](mapping::Mode m) { return motion_.request_mode(m); };
+  hooks.mode = [this] { return motion_.mode(); };
+  hooks.started = [this] { return motion_.started(); };
+  episodes_ = std::make_unique<grpc_stream::RecorderControl>(recording_->episodes(), hooks);
 }
 
 grpc_stream::ControlStatus RunControl::status() {
+  if (episodes_) return episodes_->status();
   grpc_stream::ControlStatus s;
-  if (recorder::EpisodeControl* e = episodes()) {
-    const recorder::EpisodeStatus es = e->status();
-    s.state = es.state;
-    s.episode_path = es.path;
-    s.outcome = es.outcome;
-    s.episodes_recorded = es.recorded;
-    s.requests_pending = es.pending;
-    s.message = es.message;
-    add_counts(es.control, s);
-    add_counts(es.exo, s);
-    add_counts(es.hand, s);
-    for (const auto& c : es.cameras) add_counts(c, s);
-  } else {
-    s.message = "recording is off";
-  }
+  s.message = "recording is off";
   s.mode = motion_.mode();
   s.started = motion_.started();
   return s;
 }
 
 Status RunControl::start_episode(const std::string& task, const std::string& operator_name) {
-  recorder::EpisodeControl* e = episodes();
-  if (e == nullptr) return kNotRecording;
-  if (!task.empty()) e->set_task(task);
-  if (!operator_name.empty()) e->set_operator(operator_name);
-  e->start();
-  return Status::ok();
+  return episodes_ ? episodes_->start_episode(task, operator_name) : kNotRecording;
 }
 
 Status RunControl::stop_episode() {
-  recorder::EpisodeControl* e = episodes();
-  if (e == nullptr) return kNotRecording;
-  e->stop();
-  return Status::ok();
+  return episodes_ ? episodes_->stop_episode() : kNotRecording;
 }
 
 Status RunControl::discard_episode() {
-  recorder::EpisodeControl* e = episodes();
-  if (e == nullptr) return kNotRecording;
-  e->discard();
-  return Status::ok();
+  return episodes_ ? episodes_->discard_episode() : kNotRecording;
 }
 
 Status RunControl::mark_outcome(recorder::Outcome outcome) {
-  recorder::EpisodeControl* e = episodes();
-  if (e == nullptr) return kNotRecording;
-  if (outcome == recorder::Outcome::Unknown)
-    return Status::error("mark: the outcome must be success or failure");
-  e->mark(outcome);
-  return Status::ok();
+  return episodes_ ? episodes_->mark_outcome(outcome) : kNotRecording;
 }
 
 Status RunControl::set_mode(mapping::Mode mode) {
@@ -80,9 +52,8 @@ Status RunControl::set_mode(mapping::Mode mode) {
 }
 
 std::string RunControl::record_status() {
-  recorder::EpisodeControl* e = episodes();
-  if (e == nullptr) return {};
-  const recorder::EpisodeStatus s = e->status();
+  if (!episodes_) return {};
+  const recorder::EpisodeStatus s = recording_->episodes().status();
   const std::string file = std::filesystem::path(s.path).filename().string();
   char out[200];
   switch (s.state) {

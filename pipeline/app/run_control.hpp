@@ -4,9 +4,12 @@
 // once) and the runtime mode switch (MotionStage::request_mode, applied by the loop at its next
 // cycle). Thread-safe; nothing here waits for the control loop or the disk.
 
+#include <memory>
+
 #include "pipeline/app/motion_stage.hpp"
 #include "pipeline/app/record_bridge.hpp"
 #include "pipeline/grpc/control_handler.hpp"
+#include "pipeline/grpc/recorder_control.hpp"
 
 namespace ace::app {
 
@@ -26,9 +29,9 @@ inline constexpr char kBimanual = '3';
 
 class RunControl final : public grpc_stream::ControlHandler {
  public:
-  // recording: nullptr or not active when the run records nothing (episode requests refused).
-  RunControl(MotionStage& motion, RecordBridge* recording)
-      : motion_(motion), recording_(recording) {}
+  // recording: nullptr or not active (started) when the run records nothing; episode
+  // requests are then refused.
+  RunControl(MotionStage& motion, RecordBridge* recording);
 
   grpc_stream::ControlStatus status() override;
   Status start_episode(const std::string& task, const std::string& operator_name) override;
@@ -42,9 +45,10 @@ class RunControl final : public grpc_stream::ControlHandler {
   std::string record_status();
 
  private:
-  recorder::EpisodeControl* episodes() noexcept;
   MotionStage& motion_;
   RecordBridge* recording_;
+  // The control service's handler over the episodes, with this run's mode switch.
+  std::unique_ptr<grpc_stream::RecorderControl> episodes_;
 };
 
 }  // namespace ace::app

@@ -1,8 +1,8 @@
 #pragma once
 // What the control service acts on. `ace run` implements it over its episode recorder and
-// mode mapper (RecorderControl); tests and `ace stream` use their own. Called from the gRPC
-// server's threads: implementations must be thread-safe and must not wait for the control
-// loop or the disk.
+// mode switch (app::RunControl, over RecorderControl); tests and `ace stream` use their own. Called
+// from the gRPC server's threads: implementations must be thread-safe and must not wait for the
+// control loop or the disk.
 
 #include <cstdint>
 #include <string>
