@@ -357,13 +357,13 @@ int run(int argc, char** argv, int first) {
         "does not have",
         2);
   }
-  app::Pipeline pipeline;
-  if (Status s = pipeline.build(config); !s) return fail(s.message(), 1);
   grpc_stream::ServerOptions grpc_options;
   if (args.has("grpc")) {
     if (Status s = parse_grpc(args.get("grpc"), args.has("grpc-remote"), grpc_options); !s)
       return fail(s.message(), 2);
   }
+  app::Pipeline pipeline;
+  if (Status s = pipeline.build(config); !s) return fail(s.message(), 1);
   app::RecordBridge recording;
   app::TapOutputs tap;
   if (args.has("record")) {
