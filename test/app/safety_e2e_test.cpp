@@ -295,6 +295,8 @@ void teardown() override {
 }
 ;
 
+// Episodes need HDF5 (absent from the cross sysroot).
+#if __has_include(<hdf5.h>)
 TEST(Recording, SentCommandsBecomeAnEpisode) {
   const std::string dir = "/tmp/ace-run-record-test-" + std::to_string(::getpid());
   std::filesystem::remove_all(dir);
@@ -318,3 +320,4 @@ TEST(Recording, SentCommandsBecomeAnEpisode) {
   CHECK(std::filesystem::exists(dir + "/episode_0.hdf5"));
   std::filesystem::remove_all(dir);
 }
+#endif
