@@ -12,7 +12,8 @@
 //
 // Per frame both solvers start from our previous solution, which is also the smoothness
 // anchor of both, so they solve identical problems. NLopt stops on ftol_abs = 1e-6 as in the
-// reference; ours on the preset's tolerances and iteration cap, with a 1 ms time cap.
+// reference; ours on the preset's tolerances (docs/retargeting.md, Stop) and iteration cap,
+// with a 1 ms time cap. Both results are scored with the same objective() call.
 
 #include "pipeline/kinematics/model_yaml.hpp"
 #include "pipeline/retarget/vector_retargeter.hpp"
@@ -169,7 +170,8 @@ int run(const std::string& bench, RetargetConfig config, const std::vector<Keypo
       r.solve(anchor, anchor, q);
       const double t1 = now_us();
       ours_us.push_back(t1 - t0);
-      const double ours_value = r.last_stats().objective;
+      // Both values from the same function, at each solver's result.
+      const double ours_value = r.objective(q, anchor, nullptr);
 
       problem.anchor = anchor;
       problem.evaluations = 0;
