@@ -75,6 +75,11 @@ ifneq ($(SAN),)
   endif
 endif
 SAN_FLAGS := $(SAN_FLAGS_$(SAN))
+# Libraries from Debian are not built with TSan; test/tsan.supp lists them, nothing of our own.
+ifeq ($(SAN),tsan)
+  export TSAN_OPTIONS ?= suppressions=$(CURDIR)/test/tsan.supp ignore_noninstrumented_modules=1 \
+    second_deadlock_stack=1
+endif
 
 # Sanitized variants build at -O1: they exist to find bugs, and build in about half the time.
 ifeq ($(SAN),)

@@ -19,6 +19,7 @@
 // reset() -> configure() (refused while the bus is still off) -> an explicit activate().
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 
 #include "hal/can/can_transport.hpp"
@@ -92,7 +93,8 @@ class H1ArmBackend final : public robot::RobotBackend {
   Nanos hand_started_at_ = 0;
   std::uint64_t sequence_ = 0;
   bool motor_mode_ = false;
-  H1Fault fault_ = H1Fault::None;
+  // Written by the loop, read by any thread (status, the run summary).
+  std::atomic<H1Fault> fault_{H1Fault::None};
 };
 
 }  // namespace ace::h1

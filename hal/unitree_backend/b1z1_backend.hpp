@@ -22,6 +22,7 @@
 // On a fault the backend at once sends B1 mode 7 (damping) and Z1 PASSIVE, and safe_stop() in
 // Error repeats that.
 
+#include <atomic>
 #include <cstdint>
 
 #include "hal/robot/robot_backend.hpp"
@@ -80,7 +81,8 @@ class B1Z1Backend final : public robot::RobotBackend {
   std::uint64_t seen_b1_ = 0;
   std::uint64_t seen_z1_ = 0;
   std::uint64_t sequence_ = 0;
-  B1Z1Fault fault_ = B1Z1Fault::None;
+  // Written by the loop, read by any thread (status, the run summary).
+  std::atomic<B1Z1Fault> fault_{B1Z1Fault::None};
 };
 
 }  // namespace ace::unitree

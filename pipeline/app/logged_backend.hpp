@@ -29,11 +29,15 @@ class LoggedBackend final : public robot::RobotBackend {
   void cut_link(bool cut) noexcept { cut_.store(cut, std::memory_order_relaxed); }
   robot::RobotBackend& inner() noexcept { return *inner_; }
 
-  // Read after the loops stopped (commands() also while running).
-  std::uint64_t commands() const noexcept { return commands_.load(std::memory_order_relaxed); }
+  // Read after the loops stopped, or while running through a count taken from commands():
+  // at(seq) for seq < that count is then complete (acquire pairs with the writer's release), and
+  // stays unchanged until kLog further commands have been logged.
+  std::uint64_t commands() const noexcept { return commands_.load(std::memory_order_acquire); }
   std::uint64_t stops() const noexcept { return stops_.load(std::memory_order_relaxed); }
   // The i-th most recent command (0: the newest); i < min(commands(), kLog).
-  const Logged& recent(std::size_t i) const noexcept { return log_[(commands() - 1 - i) % kLog]; }
+  const Logged& recent(std::size_t i) const noexcept { return at(commands() - 1 - i); }
+  // The command with sequence number seq (0: the first logged).
+  const Logged& at(std::uint64_t seq) const noexcept { return log_[seq % kLog]; }
 
  protected:
   Status on_configure() override;

@@ -45,10 +45,11 @@ Status RobotStage::activate() {
 
 void RobotStage::lose_link(RobotError e) noexcept {
   if (link_lost_.load(std::memory_order_relaxed)) return;
-  link_error_ = e;
+  link_error_.store(e, std::memory_order_relaxed);
   (void)backend_.safe_stop();
   chain_.disable();
-  link_lost_.store(true, std::memory_order_relaxed);
+  // Release: a thread that sees the link lost also sees why (link_error()).
+  link_lost_.store(true, std::memory_order_release);
   stopped_.store(true, std::memory_order_relaxed);
   faults_.raise(AppFault::RobotLinkLost);
 }

@@ -69,8 +69,10 @@ class RobotStage final : public Stage {
   // State at configure (IK seed); valid after configure().
   const robot::RobotState& initial_state() const noexcept { return initial_; }
   // Read after the loops stopped, or as relaxed snapshots.
-  bool link_lost() const noexcept { return link_lost_.load(std::memory_order_relaxed); }
-  robot::RobotError link_error() const noexcept { return link_error_; }
+  bool link_lost() const noexcept { return link_lost_.load(std::memory_order_acquire); }
+  robot::RobotError link_error() const noexcept {
+    return link_error_.load(std::memory_order_relaxed);
+  }
   bool stopped() const noexcept { return stopped_.load(std::memory_order_relaxed); }
   std::uint64_t sent() const noexcept { return sent_.load(std::memory_order_relaxed); }
   std::uint64_t holds() const noexcept { return holds_; }
@@ -104,7 +106,7 @@ class RobotStage final : public Stage {
   std::uint64_t last_hand_seq_ = 0;
   std::atomic<bool> link_lost_{false};
   std::atomic<bool> stopped_{false};
-  robot::RobotError link_error_ = robot::RobotError::None;
+  std::atomic<robot::RobotError> link_error_{robot::RobotError::None};
   std::atomic<std::uint64_t> sent_{0};
   std::uint64_t holds_ = 0;
   robot::ChainReasons reasons_seen_ = 0;

@@ -108,7 +108,6 @@ class ArmMapper {
   std::array<int, 3> pending_lock_ = {-1, -1, -1};  // -1 none, 0 unlock, 1 lock
   int hold_count_ = 0;
   Pose hold_pose_;  // target frame: where the holding phase holds
-  Mode pending_mode_ = Mode::normal;
   Pose switch_from_;
   bool workspace_used_ = false;
 

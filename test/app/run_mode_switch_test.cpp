@@ -26,10 +26,12 @@ void sleep_ms(int ms) {
 // most a joint may move in one command period.
 double worst_step_ratio(const app::LoggedBackend& sim, const robot::ChainConfig& chain,
                         std::size_t n) {
+  // The pipeline still runs: one count, taken once, names the entries read.
+  const std::uint64_t newest = sim.commands() - 1;
   double worst = 0;
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    const auto& a = sim.recent(i).command;
-    const auto& b = sim.recent(i + 1).command;
+    const auto& a = sim.at(newest - i).command;
+    const auto& b = sim.at(newest - i - 1).command;
     for (std::size_t j = 0; j < a.arm_count; ++j) {
       const double limit = chain.arm[j].max_velocity * chain.period_s;
       worst = std::max(worst, std::fabs(a.arm[j] - b.arm[j]) / limit);

@@ -56,21 +56,24 @@ struct Rig {
   }
 };
 
+// Both read the log while the pipeline may still run: one count, taken once, names the entries.
 double max_arm_step(const app::LoggedBackend& sim, std::size_t from, std::size_t n) {
+  const std::uint64_t newest = sim.commands() - 1;
   double m = 0;
   for (std::size_t i = from; i + 1 < from + n; ++i) {
-    const auto& a = sim.recent(i).command;
-    const auto& b = sim.recent(i + 1).command;
+    const auto& a = sim.at(newest - i).command;
+    const auto& b = sim.at(newest - i - 1).command;
     for (std::size_t j = 0; j < a.arm_count; ++j) m = std::max(m, std::fabs(a.arm[j] - b.arm[j]));
   }
   return m;
 }
 
 double max_hand_step(const app::LoggedBackend& sim, std::size_t from, std::size_t n) {
+  const std::uint64_t newest = sim.commands() - 1;
   double m = 0;
   for (std::size_t i = from; i + 1 < from + n; ++i) {
-    const auto& a = sim.recent(i).command;
-    const auto& b = sim.recent(i + 1).command;
+    const auto& a = sim.at(newest - i).command;
+    const auto& b = sim.at(newest - i - 1).command;
     for (std::size_t j = 0; j < a.hand_count; ++j)
       m = std::max(m, std::fabs(a.hand[j] - b.hand[j]));
   }
