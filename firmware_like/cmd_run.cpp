@@ -173,7 +173,10 @@ constexpr cli::Option kOptions[] = {
      nullptr},
     {"duration", "SECONDS", "stop after this long (0: until Ctrl-C)", "10"},
     {"rate", "HZ", "control loop rate (overrides loops.rate_hz)", nullptr},
-    {"video", "PATH", "feed the hand stage from this video through the hand tracker", nullptr},
+    {"video", "PATH",
+     "the right wrist camera is this video (or image folder), tracked by the hand tracker "
+     "(models: scripts/fetch-models); it loops at its end, so --duration sets the run's length",
+     nullptr},
     {"record", "DIR",
      "record episodes to DIR/episode_<n>.hdf5 (every stream; the first starts at once, keys "
      "and gRPC start more)",

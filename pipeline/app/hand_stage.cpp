@@ -8,9 +8,19 @@ namespace ace::app {
 
 Status HandStage::configure() {
   if (config_.source == HandSource::video) {
-    return Status::error(
-        "hand.source video: the hand tracker is not wired into ace run in this build; use "
-        "hand.source scripted (the default) or none");
+    tracker_ = std::make_unique<hand::HandTracker>();
+    // One inference thread: the vision loop's step must not depend on a thread pool's wake-ups.
+    if (Status s =
+            tracker_->configure(config_.model_dir, hand::ModelVariant::kFull, config_.tracked_side);
+        !s) {
+      return Status::error("hand tracker: " + s.message() +
+                           " (scripts/fetch-models downloads the models into build/models)");
+    }
+    VideoFeederConfig vc;
+    vc.path = config_.video;
+    vc.capacity = config_.ring_capacity;
+    feeder_ = std::make_unique<VideoFeeder>();
+    if (Status s = feeder_->configure(vc); !s) return s;
   }
   if (config_.effector == EndEffector::ability_hand ||
       config_.effector == EndEffector::inspire_hand) {
@@ -32,10 +42,55 @@ Status HandStage::configure() {
 Status HandStage::activate() {
   started_ = false;
   if (retargeter_) retargeter_->reset();
+  if (feeder_) {
+    tracker_->reset();
+    tracking_ = HandTrackingCounters{};
+    if (Status s = feeder_->start(); !s) return s;
+  }
   return Status::ok();
 }
 
+void HandStage::deactivate() noexcept {
+  if (feeder_) feeder_->stop();
+}
+
+void HandStage::shutdown() noexcept {
+  if (feeder_) feeder_->stop();
+}
+
+void HandStage::fill(HandFrame& f) noexcept {
+  for (std::size_t i = 0; i < keypoints_.size(); ++i) {
+    f.keypoints[i] = {keypoints_[i].x, keypoints_[i].y, keypoints_[i].z};
+  }
+  if (!retargeter_) return;
+  if (!retargeter_->retarget(keypoints_, q_)) {
+    f.present = false;
+    return;
+  }
+  f.joint_count = static_cast<std::uint8_t>(joints_);
+  // Robot hands take each joint's opening: 1 at the straight (lower) end, 0 fully flexed.
+  for (int j = 0; j < joints_; ++j) {
+    const double lo = retargeter_->lower()[j], hi = retargeter_->upper()[j];
+    f.joints[static_cast<std::size_t>(j)] =
+        hi > lo ? std::clamp((hi - q_[j]) / (hi - lo), 0.0, 1.0) : 1.0;
+  }
+}
+
+void HandStage::publish(HandMsg& msg, Nanos cycle_start, Nanos capture) noexcept {
+  msg.payload.processed = monotonic_now();
+  telemetry_[Latency::hand_stage].record(cycle_start, msg.payload.processed - capture);
+  out_.write(msg);
+}
+
 void HandStage::step(const CycleInfo& cycle) noexcept {
+  if (feeder_) {
+    step_video();
+  } else {
+    step_scripted(cycle);
+  }
+}
+
+void HandStage::step_scripted(const CycleInfo& cycle) noexcept {
   if (!started_) {
     t0_ = cycle.start;
     started_ = true;
@@ -48,24 +103,54 @@ void HandStage::step(const CycleInfo& cycle) noexcept {
   if (f.present) {
     const double t = static_cast<double>(capture - t0_) * 1e-9 + config_.script_offset_s;
     scripted_keypoints(t, config_.phase_s, keypoints_);
-    for (std::size_t i = 0; i < keypoints_.size(); ++i) {
-      f.keypoints[i] = {keypoints_[i].x, keypoints_[i].y, keypoints_[i].z};
-    }
-    if (retargeter_ && retargeter_->retarget(keypoints_, q_)) {
-      f.joint_count = static_cast<std::uint8_t>(joints_);
-      // Robot hands take each joint's opening: 1 at the straight (lower) end, 0 fully flexed.
-      for (int j = 0; j < joints_; ++j) {
-        const double lo = retargeter_->lower()[j], hi = retargeter_->upper()[j];
-        f.joints[static_cast<std::size_t>(j)] =
-            hi > lo ? std::clamp((hi - q_[j]) / (hi - lo), 0.0, 1.0) : 1.0;
-      }
-    } else if (retargeter_) {
-      f.present = false;
-    }
+    fill(f);
   }
-  f.processed = monotonic_now();
-  telemetry_[Latency::hand_stage].record(cycle.start, f.processed - capture);
-  out_.write(msg);
+  publish(msg, cycle.start, capture);
+}
+
+void HandStage::step_video() noexcept {
+  VideoFrame frame;
+  // No new frame: the channel keeps the last message, whose age the control loop judges.
+  if (!feeder_->take_newest(frame)) return;
+  const Nanos t0 = monotonic_now();
+  const bool ok = tracker_->process(frame.rgb, frame.capture, result_);
+  const Nanos took = monotonic_now() - t0;
+  ++tracking_.frames;
+  tracking_.tracker_total += took;
+  tracking_.tracker_max = std::max(tracking_.tracker_max, took);
+  if (result_.ran_detection) ++tracking_.detections;
+
+  HandMsg msg;
+  msg.header = seq_.next(frame.capture);
+  HandFrame& f = msg.payload;
+  // The operator's hand may also be taken out of view by hand (the h key, tests).
+  f.present = ok && result_.hand_present && result_.side_matches && result_.wrist_valid &&
+              visible_.load(std::memory_order_relaxed);
+  if (f.present) {
+    keypoints_ = result_.wrist;
+    fill(f);
+  }
+  if (f.present) ++tracking_.with_hand;
+  publish(msg, t0, frame.capture);
+}
+
+void print_video_summary(std::FILE* out, const HandStage& stage) {
+  const HandTrackingCounters& t = stage.tracking();
+  const VideoFeederCounters r = stage.feeder()->counters();
+  const double mean_ms =
+      t.frames > 0 ? static_cast<double>(t.tracker_total) * 1e-6 / static_cast<double>(t.frames)
+                   : 0.0;
+  std::fprintf(
+      out,
+      "  %s video: %llu frames tracked, %llu with the hand, %llu palm detections; "
+      "tracker mean %.2f ms, max %.2f ms; ring offered %llu written %llu dropped %llu "
+      "superseded %llu, video loops %llu%s\n",
+      stage.name(), static_cast<unsigned long long>(t.frames),
+      static_cast<unsigned long long>(t.with_hand), static_cast<unsigned long long>(t.detections),
+      mean_ms, static_cast<double>(t.tracker_max) * 1e-6,
+      static_cast<unsigned long long>(r.offered), static_cast<unsigned long long>(r.written),
+      static_cast<unsigned long long>(r.dropped), static_cast<unsigned long long>(r.superseded),
+      static_cast<unsigned long long>(r.loops), r.failed ? ", DECODING FAILED" : "");
 }
 
 }  // namespace ace::app

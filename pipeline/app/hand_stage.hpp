@@ -5,8 +5,14 @@
 // and publishes the newest result, stamped with the capture time, on a latest-value channel the
 // control loop reads without waiting. A frame without a hand publishes present = false; the
 // control loop then holds the hand's last target.
+//
+// Sources: scripted (pipeline/app/scripted_hand.hpp, one message per cycle) or video: the
+// hand tracker (pipeline/hand/hand_tracker.hpp) on the newest frame of a VideoFeeder, at most
+// one tracker pass per cycle, one message per new frame, stamped with the frame's capture time.
+// The models load and the feeder's ring is allocated at configure(); step() allocates nothing.
 
 #include <atomic>
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -15,6 +21,8 @@
 #include "pipeline/app/latency.hpp"
 #include "pipeline/app/messages.hpp"
 #include "pipeline/app/run_config.hpp"
+#include "pipeline/app/video_feeder.hpp"
+#include "pipeline/hand/hand_tracker.hpp"
 #include "pipeline/retarget/vector_retargeter.hpp"
 
 namespace ace::app {
@@ -26,6 +34,19 @@ struct HandStageConfig {
   bool robot_left = false;                   // which robot hand model to retarget onto
   double phase_s = 2.0;
   double script_offset_s = 0.0;  // the two scripted hands need not move in step
+  // source video:
+  std::string video;
+  std::string model_dir = "build/models";
+  hand::HandSide tracked_side = hand::HandSide::kRight;
+  int ring_capacity = 4;
+};
+
+struct HandTrackingCounters {
+  std::uint64_t frames = 0;     // video frames tracked
+  std::uint64_t with_hand = 0;  // of which gave a usable hand
+  std::uint64_t detections = 0;
+  Nanos tracker_total = 0;  // time in the tracker, summed over the frames
+  Nanos tracker_max = 0;
 };
 
 class HandStage final : public Stage {
@@ -36,6 +57,8 @@ class HandStage final : public Stage {
   Status configure() override;
   Status activate() override;
   void step(const CycleInfo& cycle) noexcept override;
+  void deactivate() noexcept override;
+  void shutdown() noexcept override;
 
   // Any thread: the operator's hand leaves (false) or enters (true) the camera's view.
   void set_hand_visible(bool visible) noexcept {
@@ -43,8 +66,20 @@ class HandStage final : public Stage {
   }
   int joint_count() const noexcept { return joints_; }
   const retarget::VectorRetargeter* retargeter() const noexcept { return retargeter_.get(); }
+  // Source video only (null otherwise). Counters: the vision loop's thread, or after stop.
+  const VideoFeeder* feeder() const noexcept { return feeder_.get(); }
+  const HandTrackingCounters& tracking() const noexcept { return tracking_; }
+  // The tracker's result on the last video frame (wrist-frame keypoints, presence).
+  const hand::HandResult& last_result() const noexcept { return result_; }
 
  private:
+  void step_scripted(const CycleInfo& cycle) noexcept;
+  void step_video() noexcept;
+  // Fills the keypoints from keypoints_ and the retargeted joints; present false when the
+  // retargeting fails.
+  void fill(HandFrame& f) noexcept;
+  void publish(HandMsg& msg, Nanos cycle_start, Nanos capture) noexcept;
+
   HandStageConfig config_;
   HandChannel& out_;
   LatencyTelemetry& telemetry_;
@@ -56,6 +91,13 @@ class HandStage final : public Stage {
   bool started_ = false;
   SequenceCounter seq_;
   hand::HandPoints keypoints_{};
+  std::unique_ptr<VideoFeeder> feeder_;
+  std::unique_ptr<hand::HandTracker> tracker_;
+  hand::HandResult result_;
+  HandTrackingCounters tracking_;
 };
+
+// One summary line for a video-fed hand stage: frames, hands found, tracker time, ring counters.
+void print_video_summary(std::FILE* out, const HandStage& stage);
 
 }  // namespace ace::app

@@ -70,7 +70,11 @@ Status Pipeline::build_exo(int e) {
   exo_[static_cast<std::size_t>(e)] = std::make_unique<ExoStage>(
       c, *wrist_rings_[static_cast<std::size_t>(e)], faults_, *telemetry_);
 
-  if (config_.hand_source != HandSource::none) {
+  // One video is one camera: it feeds the right exoskeleton arm's hand, or the left one's when
+  // the right arm is off.
+  const bool video_elsewhere =
+      config_.hand_source == HandSource::video && e == 0 && config_.exo[1].enabled;
+  if (config_.hand_source != HandSource::none && !video_elsewhere) {
     const int r =
         static_cast<int>(mapping::robot_side(config_.mapping.mode, static_cast<mapping::Side>(e)));
     const bool drives = (e == 0 ? config_.mapping.left.enabled : config_.mapping.right.enabled) &&
@@ -82,6 +86,9 @@ Status Pipeline::build_exo(int e) {
     h.robot_left = r == 0;
     h.phase_s = config_.script_phase_s;
     h.script_offset_s = e == 0 ? 0.0 : 0.37 * config_.script_phase_s;
+    h.video = config_.video;
+    h.model_dir = config_.model_dir;
+    h.tracked_side = e == 0 ? hand::HandSide::kLeft : hand::HandSide::kRight;
     hand_channels_[static_cast<std::size_t>(e)] = std::make_unique<HandChannel>();
     hands_[static_cast<std::size_t>(e)] =
         std::make_unique<HandStage>(h, *hand_channels_[static_cast<std::size_t>(e)], *telemetry_);
@@ -303,6 +310,9 @@ std::uint64_t Pipeline::ring_drops() const noexcept {
   for (const auto& r : wrist_rings_) n += r ? r->dropped() : 0;
   for (const auto& r : command_rings_) n += r ? r->dropped() : 0;
   if (record_ring_) n += record_ring_->dropped();
+  for (const auto& h : hands_) {
+    if (h && h->feeder()) n += h->feeder()->counters().dropped;
+  }
   return n;
 }
 
@@ -368,6 +378,9 @@ void Pipeline::print_summary(std::FILE* out) {
                  "  robot %s: %llu commands sent, %llu watchdog holds, chain reasons seen: %s\n",
                  side_name(s), static_cast<unsigned long long>(r->sent()),
                  static_cast<unsigned long long>(r->holds()), reasons);
+  }
+  for (const auto& h : hands_) {
+    if (h && h->feeder()) print_video_summary(out, *h);
   }
   std::fprintf(out, "  start gesture: %s\n", motion_->started() ? "seen, tracking" : "not seen");
   std::fprintf(out, "  ring drops: %llu\n", static_cast<unsigned long long>(ring_drops()));
