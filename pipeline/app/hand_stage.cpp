@@ -84,6 +84,12 @@ void HandStage::publish(HandMsg& msg, Nanos cycle_start, Nanos capture) noexcept
 
 void HandStage::step(const CycleInfo& cycle) noexcept {
   if (feeder_) {
+    if (!started_) {
+      // Frames fall due a third of a period before a cycle starts: decoding (a few ms) and its
+      // jitter fit in that, and a frame waits little for the loop.
+      feeder_->anchor(cycle.deadline + 2 * cycle.period - cycle.period / 3);
+      started_ = true;
+    }
     step_video();
   } else {
     step_scripted(cycle);

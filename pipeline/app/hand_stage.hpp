@@ -38,7 +38,7 @@ struct HandStageConfig {
   std::string video;
   std::string model_dir = "build/models";
   hand::HandSide tracked_side = hand::HandSide::kRight;
-  int ring_capacity = 4;
+  int ring_capacity = 6;  // frames: 5 queued (167 ms at 30 fps) while the vision loop is held up
 };
 
 struct HandTrackingCounters {

@@ -1,5 +1,7 @@
 #include "pipeline/app/video_feeder.hpp"
 
+#include <chrono>
+
 #include "hal/camera/file_source.hpp"
 
 namespace ace::app {
@@ -62,7 +64,7 @@ Status VideoFeeder::start() {
   dropped_ = 0;
   superseded_ = 0;
   failed_ = false;
-  if (Status s = source_->file.start(); !s) return s;
+  anchored_ = false;
   running_.store(true, std::memory_order_release);
   thread_ = std::thread([this] { run(); });
   return Status::ok();
@@ -77,6 +79,15 @@ void VideoFeeder::stop() noexcept {
 void VideoFeeder::run() noexcept {
   const std::uint64_t capacity = slots_.size();
   camera::Frame frame;
+  while (running_.load(std::memory_order_acquire) && !anchored_.load(std::memory_order_acquire)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  if (!running_.load(std::memory_order_acquire)) return;
+  MonotonicClock().sleep_until(anchor_.load(std::memory_order_relaxed));
+  if (!source_->file.start()) {
+    failed_.store(true, std::memory_order_relaxed);
+    return;
+  }
   while (running_.load(std::memory_order_acquire)) {
     // A bounded wait, so stop() is honoured within 50 ms whatever the video's rate.
     const camera::CaptureResult r = source_->file.wait(frame, monotonic_now() + 50'000'000);

@@ -58,9 +58,17 @@ class VideoFeeder {
 
   // Opens the video, checks its frame size against the ring's, allocates the ring.
   Status configure(const VideoFeederConfig& config);
-  // Starts the decoding thread (from the first frame); stop() joins it.
+  // Starts the decoding thread; it plays the video from its first frame once anchor() was
+  // called. stop() joins it.
   Status start();
   void stop() noexcept;
+  // Vision loop, once: the time the first frame is due, so frames land a little before the
+  // vision loop's cycles start instead of beating against them (with equal rates and a phase
+  // near zero, jitter would hand the loop two frames in one cycle and none in the next).
+  void anchor(Nanos first_frame_due) noexcept {
+    anchor_.store(first_frame_due, std::memory_order_relaxed);
+    anchored_.store(true, std::memory_order_release);
+  }
 
   // Vision loop: the newest frame not taken yet; older ones are skipped. The view stays valid
   // until the next call. Allocation-free, wait-free.
@@ -88,6 +96,8 @@ class VideoFeeder {
   alignas(64) std::atomic<std::uint64_t> tail_{0};  // frames consumed (consumer)
   std::atomic<std::uint64_t> offered_{0}, dropped_{0}, superseded_{0};
   std::atomic<bool> failed_{false};
+  std::atomic<Nanos> anchor_{0};
+  std::atomic<bool> anchored_{false};
 };
 
 }  // namespace ace::app

@@ -155,9 +155,12 @@ TEST(VideoHand, StageStepsPublishTheTrackedKeypointsRetargeted) {
   std::vector<double> tip_distance, index_opening;
   std::uint64_t allocations = 0;
   CycleInfo cycle;
-  while (stage.tracking().frames < 40) {
+  cycle.period = 33 * kNanosPerMilli;
+  const Nanos give_up = monotonic_now() + 10 * kNanosPerSecond;
+  while (stage.tracking().frames < 40 && monotonic_now() < give_up) {
     sleep_ms(5);
     cycle.start = monotonic_now();
+    cycle.deadline = cycle.start;
     const std::uint64_t frames = stage.tracking().frames;
     {
       alloc::Scope scope;
