@@ -11,6 +11,8 @@
 #include <thread>
 #include <vector>
 
+#include <stdlib.h>
+
 #include "firmware_like/alloc_guard.hpp"
 #include "pipeline/app/hand_stage.hpp"
 #include "pipeline/app/pipeline.hpp"
@@ -202,6 +204,48 @@ TEST(VideoHand, StageStepsPublishTheTrackedKeypointsRetargeted) {
   CHECK(rc.offered >= 40);
   CHECK_FALSE(rc.failed);
   CHECK(stage.tracking().with_hand >= 30);
+}
+
+TEST(VideoHand, FramesWithoutAHandPublishHandAbsent) {
+  if (!video_run_possible("FramesWithoutAHandPublishHandAbsent")) return;
+  // A folder of grey images (played at 30 fps) stands in for a camera that lost the hand.
+  char dir[] = "/tmp/ace_nohand_XXXXXX";
+  CHECK(mkdtemp(dir) != nullptr);
+  const std::string make =
+      std::string("ffmpeg -nostdin -v error -f lavfi -i color=gray:s=320x240 ") + "-frames:v 6 " +
+      dir + "/f%02d.png 2>/dev/null";
+  if (std::system(make.c_str()) != 0) {
+    UT_PRINT("SKIPPED FramesWithoutAHandPublishHandAbsent: ffmpeg cannot write the images");
+    return;
+  }
+  app::HandStageConfig h = video_hand();
+  h.video = dir;
+  app::HandChannel channel;
+  auto telemetry = std::make_unique<app::LatencyTelemetry>();
+  app::HandStage stage(h, channel, *telemetry);
+  const Status c = stage.configure();
+  if (!c) FAIL(c.message().c_str());
+  CHECK(stage.activate().is_ok());
+  CycleInfo cycle;
+  cycle.period = 33 * kNanosPerMilli;
+  int published = 0, present = 0;
+  const Nanos give_up = monotonic_now() + 5 * kNanosPerSecond;
+  while (published < 4 && monotonic_now() < give_up) {
+    sleep_ms(5);
+    cycle.start = cycle.deadline = monotonic_now();
+    stage.step(cycle);
+    app::HandMsg m;
+    if (channel.read_new(m)) {
+      ++published;
+      present += m.payload.present ? 1 : 0;
+    }
+  }
+  stage.shutdown();
+  (void)std::system((std::string("rm -rf ") + dir).c_str());
+  LONGS_EQUAL(4, published);  // a message per frame, so the control loop sees the loss at once
+  LONGS_EQUAL(0, present);
+  LONGS_EQUAL(0, stage.tracking().with_hand);
+  CHECK(stage.tracking().detections >= 4);  // no hand tracked: palm detection on every frame
 }
 
 TEST(VideoHand, RunDrivesTheRobotHandFromTheVideo) {
