@@ -75,10 +75,19 @@ ifneq ($(SAN),)
   endif
 endif
 SAN_FLAGS := $(SAN_FLAGS_$(SAN))
-# Libraries from Debian are not built with TSan; test/tsan.supp lists them, nothing of our own.
+# Libraries from Debian are not built with the sanitizers; test/lsan.supp and test/tsan.supp
+# list what they report of their own, nothing of ours.
+ifeq ($(SAN),asan)
+  export LSAN_OPTIONS ?= suppressions=$(CURDIR)/test/lsan.supp print_suppressions=0
+endif
 ifeq ($(SAN),tsan)
   export TSAN_OPTIONS ?= suppressions=$(CURDIR)/test/tsan.supp ignore_noninstrumented_modules=1 \
     second_deadlock_stack=1
+  # TSan inside the emulated (TCG) VM runs the device timing of the vm_* suites far too slowly;
+  # those suites run in the release and ASan variants.
+  export ACE_NO_VM ?= 1
+  export ACE_NO_VM_REASON ?= under TSan the emulated VM is too slow for the devices' timing; \
+    the release and ASan variants run these suites
 endif
 
 # Sanitized variants build at -O1: they exist to find bugs, and build in about half the time.

@@ -8,9 +8,16 @@
 
 #include <unistd.h>
 
+// GCC names its sanitizers with __SANITIZE_*__; clang (14) only through __has_feature. Missing
+// either would put glibc's allocator under the sanitizer's, and frees would cross the two.
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 #define ACE_ALLOC_VIA_SANITIZER_HOOKS 1
-#else
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define ACE_ALLOC_VIA_SANITIZER_HOOKS 1
+#endif
+#endif
+#ifndef ACE_ALLOC_VIA_SANITIZER_HOOKS
 #define ACE_ALLOC_VIA_SANITIZER_HOOKS 0
 #endif
 

@@ -115,6 +115,9 @@ TEST(MujocoWorld, AnEmptyChainIsRefused) {
   STRCMP_CONTAINS("empty", s.message().c_str());
 }
 
+// Left out under TSan: EGL loads and unloads Mesa's uninstrumented driver, and TSan stops the
+// process when such a library is unloaded. The release and ASan variants run these tests.
+#ifndef __SANITIZE_THREAD__
 // Mesa's llvmpipe keeps process-wide LLVM state (pass registry, code caches) from its first
 // context on, and a few bytes per context after that: CppUTest would report those as leaks.
 TEST_GROUP(SimRenderer){void setup() override{IGNORE_ALL_LEAKS_IN_TEST();
@@ -193,6 +196,7 @@ TEST(SimRenderer, BadInputIsAClearError) {
   CHECK_FALSE(s.is_ok());
   STRCMP_CONTAINS("cannot create", s.message().c_str());
 }
+#endif  // __SANITIZE_THREAD__
 
 #else  // a build without MuJoCo (the ARM64 cross build): the API says so clearly
 
