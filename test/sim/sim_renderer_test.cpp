@@ -41,8 +41,9 @@ kinematics::Chain chain_of(const std::string& relative) {
   return chain;
 }
 
+// The image helpers below are unused under TSan, which leaves the renderer tests out.
 // Pixels that differ from the top-left corner (the background) by more than a little.
-double foreground_fraction(const RgbImage& im) {
+[[maybe_unused]] double foreground_fraction(const RgbImage& im) {
   std::size_t n = 0;
   for (std::size_t p = 0; p < im.rgb.size(); p += 3) {
     const int d = std::abs(im.rgb[p] - im.rgb[0]) + std::abs(im.rgb[p + 1] - im.rgb[1]) +
@@ -52,7 +53,7 @@ double foreground_fraction(const RgbImage& im) {
   return static_cast<double>(n) / static_cast<double>(im.rgb.size() / 3);
 }
 
-std::size_t differing_pixels(const RgbImage& a, const RgbImage& b) {
+[[maybe_unused]] std::size_t differing_pixels(const RgbImage& a, const RgbImage& b) {
   std::size_t n = 0;
   for (std::size_t p = 0; p + 2 < a.rgb.size() && p + 2 < b.rgb.size(); p += 3) {
     if (a.rgb[p] != b.rgb[p] || a.rgb[p + 1] != b.rgb[p + 1] || a.rgb[p + 2] != b.rgb[p + 2]) ++n;
@@ -60,7 +61,7 @@ std::size_t differing_pixels(const RgbImage& a, const RgbImage& b) {
   return n;
 }
 
-robot::RobotState franka_state(double j1) {
+[[maybe_unused]] robot::RobotState franka_state(double j1) {
   robot::RobotState s;
   s.arm_count = 7;
   s.hand_count = 1;
