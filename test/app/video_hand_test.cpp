@@ -248,6 +248,9 @@ TEST(VideoHand, FramesWithoutAHandPublishHandAbsent) {
   CHECK(stage.tracking().detections >= 4);  // no hand tracked: palm detection on every frame
 }
 
+// Left out under TSan: the whole pipeline with two-model inference then tracks too few frames in
+// the test's two seconds to judge; the stage tests above run the feeder and tracker under it.
+#ifndef __SANITIZE_THREAD__
 TEST(VideoHand, RunDrivesTheRobotHandFromTheVideo) {
   if (!video_run_possible("RunDrivesTheRobotHandFromTheVideo")) return;
   app::RunConfig c = app::default_run_config();
@@ -294,3 +297,4 @@ TEST(VideoHand, RunDrivesTheRobotHandFromTheVideo) {
   LONGS_EQUAL(0, p->ring_drops());
   LONGS_EQUAL(0, p->hand_stage(1)->feeder()->counters().dropped);
 }
+#endif

@@ -14,6 +14,13 @@
 #include "pipeline/kinematics/model_yaml.hpp"
 #include "test/sim/sim_test_util.hpp"
 
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#include <sanitizer/lsan_interface.h>
+#define ACE_TEST_UNDER_LSAN 1
+#endif
+#endif
+
 #include <CppUTest/TestHarness.h>
 
 using namespace ace;
@@ -39,6 +46,18 @@ kinematics::Chain chain_of(const std::string& relative) {
   kinematics::Chain chain;
   CHECK_TRUE(kinematics::build_chain(spec, {}, chain).is_ok());
   return chain;
+}
+
+[[maybe_unused]] void pause_leak_checks(bool pause) {
+#ifdef ACE_TEST_UNDER_LSAN
+  if (pause) {
+    __lsan_disable();
+  } else {
+    __lsan_enable();
+  }
+#else
+  (void)pause;
+#endif
 }
 
 // The image helpers below are unused under TSan, which leaves the renderer tests out.
@@ -121,7 +140,13 @@ TEST(MujocoWorld, AnEmptyChainIsRefused) {
 #ifndef __SANITIZE_THREAD__
 // Mesa's llvmpipe keeps process-wide LLVM state (pass registry, code caches) from its first
 // context on, and a few bytes per context after that: CppUTest would report those as leaks.
+// Under ASan, LeakSanitizer would report the same: llvmpipe's JIT code allocates what it keeps,
+// from frames without a module to name in a suppression, so leak checking pauses per test.
 TEST_GROUP(SimRenderer){void setup() override{IGNORE_ALL_LEAKS_IN_TEST();
+pause_leak_checks(true);
+}
+void teardown() override {
+  pause_leak_checks(false);
 }
 }
 ;
