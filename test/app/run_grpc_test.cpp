@@ -9,6 +9,7 @@
 
 #include "pipeline/recorder/episode_inspect.hpp"
 #include "test/app/run_child.hpp"
+#include "test/grpc/python_client.hpp"
 #include "test/recorder/temp_dir.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -21,21 +22,8 @@ using ace::app_test::RunChild;
 
 namespace {
 
-std::string python_with_grpc() {
-  for (const char* py : {"/usr/bin/python3", "python3"}) {
-    const std::string probe = std::string(py) + " -c 'import grpc' >/dev/null 2>&1";
-    if (std::system(probe.c_str()) == 0) return py;
-  }
-  return {};
-}
-
-int run_command(const std::string& command, std::string& output) {
-  FILE* p = popen((command + " 2>&1").c_str(), "r");
-  if (p == nullptr) return -1;
-  char buf[512];
-  while (std::fgets(buf, sizeof buf, p) != nullptr) output += buf;
-  return pclose(p);
-}
+using ace::grpc_test::python_with_grpc;
+using ace::grpc_test::run_command;
 
 void expect(const std::string& output, const std::string& text) {
   if (output.find(text) == std::string::npos)

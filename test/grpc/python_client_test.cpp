@@ -10,6 +10,7 @@
 #include "pipeline/grpc/server.hpp"
 #include "test/grpc/fake_control.hpp"
 #include "test/grpc/grpc_env.hpp"
+#include "test/grpc/python_client.hpp"
 
 #include <CppUTest/TestHarness.h>
 
@@ -19,22 +20,8 @@ using namespace ace::grpc_stream;
 
 namespace {
 
-// Debian's interpreter first: a python3 earlier on PATH (pyenv, venv) may lack grpcio.
-std::string python_with_grpc() {
-  for (const char* py : {"/usr/bin/python3", "python3"}) {
-    const std::string probe = std::string(py) + " -c 'import grpc' >/dev/null 2>&1";
-    if (std::system(probe.c_str()) == 0) return py;
-  }
-  return {};
-}
-
-int run_command(const std::string& command, std::string& output) {
-  FILE* p = popen((command + " 2>&1").c_str(), "r");
-  if (p == nullptr) return -1;
-  char buf[512];
-  while (std::fgets(buf, sizeof buf, p) != nullptr) output += buf;
-  return pclose(p);
-}
+using ace::grpc_test::python_with_grpc;
+using ace::grpc_test::run_command;
 
 }  // namespace
 
