@@ -151,7 +151,21 @@ LIB_SRCS := $(filter-out $(ALLOC_SRC) $(MAIN_SRC),$(shell find $(LIB_DIRS) -name
 
 obj = $(patsubst %.cpp,$(OUT)/obj/%.o,$(1))
 
-LIB_OBJS := $(call obj,$(LIB_SRCS))
+# The library builds as unity units: up to LIB_UNITY_MAX sources of one folder per translation
+# unit, which roughly halves a clean build (the Eigen, OpenCV and gRPC headers are parsed once
+# per unit, not once per file). Incremental builds recompile a whole unit; `UNITY=0` builds file
+# by file. Files whose local names or system headers clash with their neighbours build alone.
+UNITY ?= 1
+LIB_UNITY_MAX ?= 8
+LIB_ALONE := firmware_like/cmd_%.cpp hal/serial/termios2_rate.cpp
+ifeq ($(UNITY),1)
+  LIB_UNITY_SRCS := $(shell scripts/unity-groups $(OUT)/libunity $(LIB_UNITY_MAX) \
+    $(filter-out $(LIB_ALONE),$(LIB_SRCS)))
+  LIB_OBJS := $(patsubst $(OUT)/libunity/%.cpp,$(OUT)/obj/libunity/%.o,$(LIB_UNITY_SRCS)) \
+    $(call obj,$(filter $(LIB_ALONE),$(LIB_SRCS)))
+else
+  LIB_OBJS := $(call obj,$(LIB_SRCS))
+endif
 GEN_OBJS := $(patsubst $(GEN)/%.cc,$(OUT)/obj/gen/%.o,$(GEN_SRCS))
 LIB_OBJS += $(GEN_OBJS)
 ALLOC_OBJ := $(call obj,$(ALLOC_SRC))
@@ -186,6 +200,16 @@ $(OUT)/obj/%.o: %.cpp | $(GEN_HDRS)
 	@mkdir -p $(dir $@)
 	@echo "  CXX   $<"
 	$(Q)$(CXX) $(CPPFLAGS) $(CXXFLAGS) $(EXTRA_CXXFLAGS_$(firstword $(subst /, ,$<))) -c $< -o $@
+
+# gcc warns when a unity unit's type uses another source's anonymous-namespace type; the files
+# compile alone without it, so the warning says nothing about the code.
+ifneq ($(CXX),clang++)
+  UNITY_CXXFLAGS := -Wno-subobject-linkage
+endif
+$(OUT)/obj/libunity/%.o: $(OUT)/libunity/%.cpp | $(GEN_HDRS)
+	@mkdir -p $(dir $@)
+	@echo "  CXX   $(patsubst $(OUT)/libunity/%/,%,$(dir $<)) (unity $(notdir $<))"
+	$(Q)$(CXX) $(CPPFLAGS) $(CXXFLAGS) $(UNITY_CXXFLAGS) -c $< -o $@
 
 # Generated code is not held to the project's warning set.
 $(OUT)/obj/gen/%.o: $(GEN)/%.cc | $(GEN_HDRS)
@@ -255,7 +279,7 @@ format-check:
 	$(Q)clang-format --dry-run --Werror $(FORMAT_FILES) && echo "format: clean"
 
 clean:
-	rm -rf build/obj build/lib build/bin build/test build/asan build/tsan build/aarch64
+	rm -rf build/obj build/libunity build/lib build/bin build/test build/asan build/tsan build/aarch64
 
 help:
 	@sed -n '1,14p' Makefile

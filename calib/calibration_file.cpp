@@ -10,15 +10,12 @@
 #include <fstream>
 #include <sstream>
 
+#include "calib/yaml_location.hpp"
+
 namespace ace::calib {
 
 namespace {
-constexpr const char* kFormat = "ace-rt/exo-calibration/1";
-
-std::string where(const std::string& path, const YAML::Node& node, const std::string& key) {
-  const YAML::Mark m = node.Mark();
-  return path + ":" + std::to_string(m.line + 1) + ": '" + key + "'";
-}
+constexpr const char* kExoFormat = "ace-rt/exo-calibration/1";
 }  // namespace
 
 Status load_calibration(const std::string& path, ArmCalibration& out) {
@@ -43,14 +40,14 @@ Status parse_calibration(const std::string& text, const std::string& path, ArmCa
   if (!root.IsMap()) return Status::error(path + ": expected a mapping of calibration keys");
   try {
     ArmCalibration c;
-    if (!root["format"] || root["format"].as<std::string>() != kFormat) {
-      return Status::error(path + ": 'format' must be '" + kFormat + "'");
+    if (!root["format"] || root["format"].as<std::string>() != kExoFormat) {
+      return Status::error(path + ": 'format' must be '" + kExoFormat + "'");
     }
     c.adapter = root["adapter"] ? root["adapter"].as<std::string>() : "";
     if (!root["arm"]) return Status::error(path + ": missing key 'arm' (left or right)");
     c.arm = root["arm"].as<std::string>();
     if (c.arm != "left" && c.arm != "right") {
-      return Status::error(where(path, root["arm"], "arm") + " must be left or right");
+      return Status::error(key_location(path, root["arm"], "arm") + " must be left or right");
     }
     const YAML::Node pose = root["pose_rad"];
     if (!pose || !pose.IsSequence() || pose.size() != dxl::kExoJoints) {
@@ -65,18 +62,18 @@ Status parse_calibration(const std::string& text, const std::string& path, ArmCa
       const YAML::Node n = joints[j];
       const std::string key = "joints[" + std::to_string(j) + "]";
       if (!n["id"] || !n["sign"] || !n["offset_rad"]) {
-        return Status::error(where(path, n, key) + " needs id, sign and offset_rad");
+        return Status::error(key_location(path, n, key) + " needs id, sign and offset_rad");
       }
       const int id = n["id"].as<int>();
       const int sign = n["sign"].as<int>();
       const double offset = n["offset_rad"].as<double>();
       if (id < 0 || id > 252)
-        return Status::error(where(path, n["id"], key + ".id") + " is 0..252");
+        return Status::error(key_location(path, n["id"], key + ".id") + " is 0..252");
       if (sign != 1 && sign != -1) {
-        return Status::error(where(path, n["sign"], key + ".sign") + " must be 1 or -1");
+        return Status::error(key_location(path, n["sign"], key + ".sign") + " must be 1 or -1");
       }
       if (!std::isfinite(offset)) {
-        return Status::error(where(path, n["offset_rad"], key + ".offset_rad") +
+        return Status::error(key_location(path, n["offset_rad"], key + ".offset_rad") +
                              " must be a finite number");
       }
       c.ids[j] = static_cast<std::uint8_t>(id);
@@ -97,7 +94,7 @@ std::string format_calibration(const ArmCalibration& c) {
   text.precision(10);
   text << "# ace-rt exoskeleton calibration, written by 'ace calib exo'.\n"
        << "# q_joint = sign * raw_servo_angle + offset_rad (radians).\n"
-       << "format: " << kFormat << "\n"
+       << "format: " << kExoFormat << "\n"
        << "adapter: \"" << c.adapter << "\"\n"
        << "arm: " << c.arm << "\n"
        << "pose_rad: [";

@@ -10,26 +10,24 @@
 #include <sstream>
 
 #include "calib/calibration_file.hpp"
+#include "calib/yaml_location.hpp"
 
 namespace ace::calib {
 
 namespace {
 
-constexpr const char* kFormat = "ace-rt/workspace-calibration/1";
-
-std::string where(const std::string& path, const YAML::Node& node, const std::string& key) {
-  return path + ":" + std::to_string(node.Mark().line + 1) + ": '" + key + "'";
-}
+constexpr const char* kWorkspaceFormat = "ace-rt/workspace-calibration/1";
 
 Status read_vector(const YAML::Node& root, const std::string& path, const char* key,
                    Eigen::Vector3d& out) {
   const YAML::Node n = root[key];
   if (!n) return Status::error(path + ": missing key '" + key + "' ([x, y, z])");
   if (!n.IsSequence() || n.size() != 3) {
-    return Status::error(where(path, n, key) + " must be a list of 3 numbers");
+    return Status::error(key_location(path, n, key) + " must be a list of 3 numbers");
   }
   for (std::size_t i = 0; i < 3; ++i) out[static_cast<int>(i)] = n[i].as<double>();
-  if (!out.allFinite()) return Status::error(where(path, n, key) + " must be finite numbers");
+  if (!out.allFinite())
+    return Status::error(key_location(path, n, key) + " must be finite numbers");
   return Status::ok();
 }
 
@@ -65,13 +63,13 @@ Status parse_workspace_calibration(const std::string& text, const std::string& p
   if (!root.IsMap()) return Status::error(path + ": expected a mapping of workspace keys");
   try {
     WorkspaceCalibration c;
-    if (!root["format"] || root["format"].as<std::string>() != kFormat) {
-      return Status::error(path + ": 'format' must be '" + kFormat + "'");
+    if (!root["format"] || root["format"].as<std::string>() != kWorkspaceFormat) {
+      return Status::error(path + ": 'format' must be '" + kWorkspaceFormat + "'");
     }
     if (!root["arm"]) return Status::error(path + ": missing key 'arm' (left or right)");
     c.arm = root["arm"].as<std::string>();
     if (c.arm != "left" && c.arm != "right") {
-      return Status::error(where(path, root["arm"], "arm") + " must be left or right");
+      return Status::error(key_location(path, root["arm"], "arm") + " must be left or right");
     }
     c.robot = root["robot"] ? root["robot"].as<std::string>() : "";
     c.samples = root["samples"] ? root["samples"].as<std::uint64_t>() : 0;
@@ -84,7 +82,7 @@ Status parse_workspace_calibration(const std::string& text, const std::string& p
     if (!root["robot_radius"]) return Status::error(path + ": missing key 'robot_radius' [m]");
     c.robot_radius = root["robot_radius"].as<double>();
     if (!((c.position_max - c.position_min).array() >= 0.0).all()) {
-      return Status::error(where(path, root["position_max"], "position_max") +
+      return Status::error(key_location(path, root["position_max"], "position_max") +
                            " must not be below position_min on any axis");
     }
     if (Status s = compute_mapping(c); !s) return Status::error(path + ": " + s.message());
@@ -92,7 +90,7 @@ Status parse_workspace_calibration(const std::string& text, const std::string& p
     if (root["control_scale"]) {
       const double scale = root["control_scale"].as<double>();
       if (!(std::abs(scale - c.mapping.control_scale) <= 1e-6 * c.mapping.control_scale)) {
-        return Status::error(where(path, root["control_scale"], "control_scale") + " is " +
+        return Status::error(key_location(path, root["control_scale"], "control_scale") + " is " +
                              std::to_string(scale) + " but the extents and robot sphere give " +
                              std::to_string(c.mapping.control_scale) +
                              "; re-run 'ace calib workspace' or fix the file");
@@ -102,7 +100,7 @@ Status parse_workspace_calibration(const std::string& text, const std::string& p
       Eigen::Vector3d offset;
       if (Status s = read_vector(root, path, "offset", offset); !s) return s;
       if (!((offset - c.mapping.offset).cwiseAbs().maxCoeff() <= 1e-6)) {
-        return Status::error(where(path, root["offset"], "offset") +
+        return Status::error(key_location(path, root["offset"], "offset") +
                              " disagrees with the extents and robot sphere (Algorithm 1 gives " +
                              vec(c.mapping.offset) + ")");
       }
@@ -131,7 +129,7 @@ std::string format_workspace_calibration(const WorkspaceCalibration& c) {
   t << "# ace-rt workspace calibration (ACE Appendix A, Algorithm 1), written by\n"
     << "# 'ace calib workspace'. The operator's wrist range (operator frame) maps onto the\n"
     << "# robot sphere: mapped = control_scale * p + offset.\n"
-    << "format: " << kFormat << "\n"
+    << "format: " << kWorkspaceFormat << "\n"
     << "arm: " << c.arm << "\n"
     << "robot: \"" << c.robot << "\"\n"
     << "samples: " << c.samples << "\n"

@@ -12,18 +12,11 @@
 #include <cstring>
 #include <string>
 
+#include "hal/camera/v4l2_ioctl.hpp"
 #include "hal/camera/v4l2_probe.hpp"
 
 namespace ace::camera {
 namespace {
-
-int xioctl(int fd, unsigned long request, void* arg) noexcept {
-  int r;
-  do {
-    r = ::ioctl(fd, request, arg);
-  } while (r < 0 && errno == EINTR);
-  return r;
-}
 
 std::string errno_text(int err) {
   return std::string(std::strerror(err));

@@ -11,18 +11,12 @@
 #include <filesystem>
 #include <fstream>
 
+#include "hal/camera/v4l2_ioctl.hpp"
+
 namespace ace::camera {
 namespace {
 
 namespace fs = std::filesystem;
-
-int xioctl(int fd, unsigned long request, void* arg) noexcept {
-  int r;
-  do {
-    r = ::ioctl(fd, request, arg);
-  } while (r < 0 && errno == EINTR);
-  return r;
-}
 
 // A node number from "videoN", or -1 for other names.
 int video_number(const std::string& file) {

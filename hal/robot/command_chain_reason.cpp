@@ -6,23 +6,23 @@
 namespace ace::robot {
 
 namespace {
-struct Info {
+struct ReasonInfo {
   const char* name;
   const char* message;
 };
-constexpr Info kInfo[] = {
+constexpr ReasonInfo kReasonInfos[] = {
 #define ACE_CHAIN_REASON_INFO(id, name, message) {name, message},
     ACE_CHAIN_REASONS(ACE_CHAIN_REASON_INFO)
 #undef ACE_CHAIN_REASON_INFO
 };
 constexpr std::size_t kCount = static_cast<std::size_t>(ChainReason::Count);
-static_assert(sizeof(kInfo) / sizeof(kInfo[0]) == kCount);
+static_assert(sizeof(kReasonInfos) / sizeof(kReasonInfos[0]) == kCount);
 static_assert(kCount <= 32, "reasons travel in a 32-bit word");
 
-const Info& info(ChainReason r) noexcept {
-  static constexpr Info kUnknown{"unknown", "unknown reason"};
+const ReasonInfo& info(ChainReason r) noexcept {
+  static constexpr ReasonInfo kUnknown{"unknown", "unknown reason"};
   const auto i = static_cast<std::size_t>(r);
-  return i < kCount ? kInfo[i] : kUnknown;
+  return i < kCount ? kReasonInfos[i] : kUnknown;
 }
 
 std::size_t append(char* out, std::size_t size, std::size_t len, const char* text) noexcept {
@@ -49,7 +49,7 @@ std::size_t format_chain_reasons(ChainReasons bits, char* out, std::size_t size)
   for (std::size_t i = 0; i < kCount; ++i) {
     if ((bits & (ChainReasons{1} << i)) == 0) continue;
     if (!first) len = append(out, size, len, ",");
-    len = append(out, size, len, kInfo[i].name);
+    len = append(out, size, len, kReasonInfos[i].name);
     first = false;
   }
   return len;

@@ -5,20 +5,21 @@
 namespace ace::robot {
 
 namespace {
-struct Info {
+struct ErrorInfo {
   const char* name;
   const char* message;
 };
-constexpr Info kInfo[] = {
+constexpr ErrorInfo kErrorInfos[] = {
 #define ACE_ROBOT_ERROR_INFO(id, name, message) {name, message},
     ACE_ROBOT_ERRORS(ACE_ROBOT_ERROR_INFO)
 #undef ACE_ROBOT_ERROR_INFO
 };
-static_assert(sizeof(kInfo) / sizeof(kInfo[0]) == static_cast<std::size_t>(RobotError::Count));
+static_assert(sizeof(kErrorInfos) / sizeof(kErrorInfos[0]) ==
+              static_cast<std::size_t>(RobotError::Count));
 
-const Info& info(RobotError e) noexcept {
+const ErrorInfo& info(RobotError e) noexcept {
   const auto i = static_cast<std::size_t>(e);
-  return i < static_cast<std::size_t>(RobotError::Count) ? kInfo[i] : kInfo[0];
+  return i < static_cast<std::size_t>(RobotError::Count) ? kErrorInfos[i] : kErrorInfos[0];
 }
 }  // namespace
 

@@ -1,10 +1,10 @@
 #include "pipeline/hand/keypoint_file.hpp"
 
-#include <charconv>
-#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string_view>
+
+#include "pipeline/hand/csv_fields.hpp"
 
 namespace ace::hand {
 namespace {
@@ -28,36 +28,10 @@ void append_names(std::string& line, char prefix) {
   }
 }
 
-std::string_view next_field(std::string_view& line) {
-  const std::size_t comma = line.find(',');
-  const std::string_view f = line.substr(0, comma);
-  line = comma == std::string_view::npos ? std::string_view{} : line.substr(comma + 1);
-  return f;
-}
-
-template <class T>
-bool parse_number(std::string_view f, T& v) {
-  if (f.empty()) return false;
-  const auto [ptr, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
-  if (ec != std::errc() || ptr != f.data() + f.size()) return false;
-  if constexpr (std::is_floating_point_v<T>) return std::isfinite(v);
-  return true;
-}
-
 bool parse_flag(std::string_view f, bool& v) {
   int i = 0;
-  if (!parse_number(f, i) || (i != 0 && i != 1)) return false;
+  if (!csv::parse_number(f, i) || (i != 0 && i != 1)) return false;
   v = i == 1;
-  return true;
-}
-
-bool parse_points(std::string_view& line, HandPoints& pts) {
-  for (Point3& p : pts) {
-    if (!parse_number(next_field(line), p.x) || !parse_number(next_field(line), p.y) ||
-        !parse_number(next_field(line), p.z)) {
-      return false;
-    }
-  }
   return true;
 }
 
@@ -111,14 +85,16 @@ Status parse_keypoint_file(const std::string& text, std::vector<KeypointRecord>&
     if (line.empty() || line.front() == '#') continue;
     const std::string where = "keypoint file line " + std::to_string(line_no) + ": ";
     KeypointRecord r;
-    if (!parse_number(next_field(line), r.frame) || !parse_number(next_field(line), r.t_s) ||
-        !parse_flag(next_field(line), r.hand) || !parse_number(next_field(line), r.presence) ||
-        !parse_number(next_field(line), r.handedness) ||
-        !parse_flag(next_field(line), r.wrist_valid)) {
+    if (!csv::parse_number(csv::next_field(line), r.frame) ||
+        !csv::parse_number(csv::next_field(line), r.t_s) ||
+        !parse_flag(csv::next_field(line), r.hand) ||
+        !csv::parse_number(csv::next_field(line), r.presence) ||
+        !csv::parse_number(csv::next_field(line), r.handedness) ||
+        !parse_flag(csv::next_field(line), r.wrist_valid)) {
       return Status::error(where + "expected frame,t_s,hand,presence,handedness,wrist_valid");
     }
-    if (!parse_points(line, r.wrist) || !parse_points(line, r.world) ||
-        !parse_points(line, r.image)) {
+    if (!csv::parse_points(line, r.wrist) || !csv::parse_points(line, r.world) ||
+        !csv::parse_points(line, r.image)) {
       return Status::error(where + "expected 3 x 63 finite numbers after the scores");
     }
     if (!line.empty()) return Status::error(where + "unexpected extra fields");

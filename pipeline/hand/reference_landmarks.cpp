@@ -1,45 +1,11 @@
 #include "pipeline/hand/reference_landmarks.hpp"
 
-#include <charconv>
-#include <cmath>
 #include <fstream>
 #include <sstream>
 
+#include "pipeline/hand/csv_fields.hpp"
+
 namespace ace::hand {
-namespace {
-
-// Splits off the next comma-separated field of `line`.
-std::string_view next_field(std::string_view& line) {
-  const std::size_t comma = line.find(',');
-  const std::string_view f = line.substr(0, comma);
-  line = comma == std::string_view::npos ? std::string_view{} : line.substr(comma + 1);
-  return f;
-}
-
-bool parse_float(std::string_view f, float& v) {
-  if (f.empty()) return false;
-  // std::from_chars for float is in libstdc++ 11+; it rejects leading '+' and spaces.
-  const auto [ptr, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
-  return ec == std::errc() && ptr == f.data() + f.size() && std::isfinite(v);
-}
-
-bool parse_int(std::string_view f, int& v) {
-  if (f.empty()) return false;
-  const auto [ptr, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
-  return ec == std::errc() && ptr == f.data() + f.size();
-}
-
-bool parse_points(std::string_view& line, HandPoints& pts) {
-  for (Point3& p : pts) {
-    if (!parse_float(next_field(line), p.x) || !parse_float(next_field(line), p.y) ||
-        !parse_float(next_field(line), p.z)) {
-      return false;
-    }
-  }
-  return true;
-}
-
-}  // namespace
 
 Status parse_reference_landmarks(std::string_view text, std::vector<ReferenceFrame>& out) {
   out.clear();
@@ -54,15 +20,16 @@ Status parse_reference_landmarks(std::string_view text, std::vector<ReferenceFra
     const std::string where = "reference landmarks line " + std::to_string(line_no) + ": ";
     ReferenceFrame f;
     int hand = 0;
-    if (!parse_int(next_field(line), f.frame) || f.frame != static_cast<int>(out.size())) {
+    if (!csv::parse_number(csv::next_field(line), f.frame) ||
+        f.frame != static_cast<int>(out.size())) {
       return Status::error(where + "expected frame number " + std::to_string(out.size()));
     }
-    if (!parse_int(next_field(line), hand) || (hand != 0 && hand != 1)) {
+    if (!csv::parse_number(csv::next_field(line), hand) || (hand != 0 && hand != 1)) {
       return Status::error(where + "the hand flag must be 0 or 1");
     }
     f.hand = hand == 1;
     if (f.hand) {
-      const std::string_view label = next_field(line);
+      const std::string_view label = csv::next_field(line);
       if (label == "Left") {
         f.label = HandLabel::kLeft;
       } else if (label == "Right") {
@@ -70,8 +37,8 @@ Status parse_reference_landmarks(std::string_view text, std::vector<ReferenceFra
       } else {
         return Status::error(where + "the label must be Left or Right");
       }
-      if (!parse_float(next_field(line), f.label_score) || !parse_points(line, f.image) ||
-          !parse_points(line, f.world)) {
+      if (!csv::parse_number(csv::next_field(line), f.label_score) ||
+          !csv::parse_points(line, f.image) || !csv::parse_points(line, f.world)) {
         return Status::error(where + "expected a score and 2 x 63 finite numbers");
       }
     }

@@ -9,7 +9,7 @@
 namespace ace::mapping {
 
 namespace {
-std::string fmt(double v) {
+std::string number_text(double v) {
   std::ostringstream s;
   s << v;
   return s.str();
@@ -41,14 +41,14 @@ void WorkspaceCalibrator::add(const Pose& wrist) {
 Status WorkspaceCalibrator::human_extent(Eigen::Vector3d& center, double& radius) const {
   if (samples_ < 2)
     return Status::error("workspace calibration needs at least 2 wrist samples (got " +
-                         fmt(static_cast<double>(samples_)) + ")");
+                         number_text(static_cast<double>(samples_)) + ")");
   center = 0.5 * (pos_max_ + pos_min_);
   radius = (pos_max_ - center).minCoeff();
   if (!(radius > 0.0))
     return Status::error(
         "workspace calibration: the operator did not move along every axis "
         "(smallest half-extent " +
-        fmt(radius) + " m)");
+        number_text(radius) + " m)");
   return Status::ok();
 }
 
@@ -56,7 +56,7 @@ Status WorkspaceCalibrator::compute_workspace(const Eigen::Vector3d& robot_cente
                                               double robot_radius, WorkspaceMapping& out) const {
   if (!(robot_radius > 0.0 && std::isfinite(robot_radius)) || !robot_center.allFinite())
     return Status::error("workspace calibration: robot radius must be > 0 m (got " +
-                         fmt(robot_radius) + ") and the centre finite");
+                         number_text(robot_radius) + ") and the centre finite");
   WorkspaceMapping m;
   if (Status s = human_extent(m.human_center, m.human_radius); !s) return s;
   m.control_scale = robot_radius / m.human_radius;
@@ -70,7 +70,7 @@ Status WorkspaceCalibrator::compute_task(const Eigen::Vector3d& task_center,
                                          double task_control_scale, WorkspaceMapping& out) const {
   if (!(task_control_scale > 0.0 && std::isfinite(task_control_scale)) || !task_center.allFinite())
     return Status::error("workspace calibration: task control scale must be > 0 (got " +
-                         fmt(task_control_scale) + ") and the task centre finite");
+                         number_text(task_control_scale) + ") and the task centre finite");
   WorkspaceMapping m;
   if (Status s = human_extent(m.human_center, m.human_radius); !s) return s;
   m.control_scale = task_control_scale;
