@@ -75,6 +75,11 @@ ifneq ($(SAN),)
   endif
 endif
 SAN_FLAGS := $(SAN_FLAGS_$(SAN))
+# scripts/run-tests re-runs a failed test once on its own under a sanitizer (as under the
+# emulator): there the real-time tests run several times slower than they were written for.
+ifneq ($(SAN),)
+  export ACE_SANITIZER := $(SAN)
+endif
 # Libraries from Debian are not built with the sanitizers; test/lsan.supp and test/tsan.supp
 # list what they report of their own, nothing of ours.
 ifeq ($(SAN),asan)

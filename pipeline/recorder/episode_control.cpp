@@ -98,6 +98,7 @@ void EpisodeControl::finish_request(std::string message, bool stopped) {
   std::scoped_lock lock(mutex_);
   message_ = std::move(message);
   if (stopped) ++recorded_;
+  recording_ = recorder_.active();
 }
 
 void EpisodeControl::carry_out(const Request& r) {
@@ -151,12 +152,11 @@ EpisodeStatus EpisodeControl::status() const {
     s.recorded = recorded_;
     s.pending = queue_.size() + (busy_ ? 1 : 0);
     s.message = message_;
+    if (recording_) s.state = EpisodeState::Recording;
   }
   if (recorder_.failed()) {
     s.state = EpisodeState::Failed;
     s.message = recorder_.failure();
-  } else if (recorder_.active()) {
-    s.state = EpisodeState::Recording;
   }
   s.control = recorder_.counts(stream_index(Stream::Control));
   s.exo = recorder_.counts(stream_index(Stream::Exo));

@@ -92,6 +92,10 @@ class EpisodeControl {
   Outcome outcome_ = Outcome::Unknown;
   Nanos started_ = 0;
   std::uint64_t recorded_ = 0;
+  // Whether an episode is open, published together with recorded_: a status read between the
+  // recorder closing a file and the count moving on would otherwise show Idle with the stopped
+  // episode not yet counted.
+  bool recording_ = false;
   std::string message_;
   std::thread worker_;
 };

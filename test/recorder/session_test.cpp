@@ -11,6 +11,8 @@
 #include "test/recorder/temp_dir.hpp"
 
 #include <CppUTest/TestHarness.h>
+// After TestHarness.h, which it needs.
+#include <CppUTest/MemoryLeakWarningPlugin.h>
 
 using namespace ace::recorder;
 using ace::recorder::test::string_attribute;
@@ -115,4 +117,42 @@ TEST(EpisodeSession, CountersReachTheStatus) {
   CHECK_EQUAL(0u, s.control.dropped);
   CHECK_EQUAL(0u, s.exo.offered);
 }
+// status() read while the worker stops an episode: the file closing and the count moving on
+// must look like one step. The worker allocates while this thread reads, so CppUTest's per-test
+// leak accounting is off for the group.
+TEST_GROUP(EpisodeSessionConcurrent){
+    void setup() override{MemoryLeakWarningPlugin::saveAndDisableNewDeleteOverloads();
+}
+void teardown() override {
+  MemoryLeakWarningPlugin::restoreNewDeleteOverloads();
+}
+}
+;
+
+TEST(EpisodeSessionConcurrent, IdleAfterAStopAlreadyCountsTheEpisode) {
+  ace::recorder::test::TempDir dir;
+  Recorder rec;
+  EpisodeControl control(rec, session(dir.file("")));
+  long idle_samples = 0;
+  for (std::uint64_t episode = 0; episode < 10; ++episode) {
+    control.start();
+    control.wait_idle();
+    CHECK_EQUAL(static_cast<int>(EpisodeState::Recording),
+                static_cast<int>(control.status().state));
+    control.stop();
+    for (;;) {
+      const EpisodeStatus s = control.status();
+      if (s.state == EpisodeState::Idle) {
+        ++idle_samples;
+        CHECK_EQUAL(episode + 1, s.recorded);
+      } else {
+        CHECK_EQUAL(static_cast<int>(EpisodeState::Recording), static_cast<int>(s.state));
+        CHECK_EQUAL(episode, s.recorded);
+      }
+      if (s.pending == 0) break;
+    }
+  }
+  CHECK_TRUE(idle_samples >= 10);
+}
+
 #endif
