@@ -21,6 +21,7 @@
 #include "firmware_like/stop_signal.hpp"
 #include "pipeline/app/pipeline.hpp"
 #include "pipeline/app/record_bridge.hpp"
+#include "pipeline/app/render_bridge.hpp"
 #include "pipeline/app/run_config.hpp"
 #include "pipeline/app/run_control.hpp"
 #include "pipeline/app/terminal_keys.hpp"
@@ -190,7 +191,13 @@ constexpr cli::Option kOptions[] = {
     {"grpc-remote", nullptr,
      "allow --grpc on a non-loopback address (the services have no authentication)", nullptr},
     {"no-keys", nullptr, "do not read keys from the terminal", nullptr},
-    {"render", "DIR", "write offscreen frames of the simulated robot to DIR", nullptr},
+    {"render", "DIR",
+     "write offscreen frames of the robot arms (the state each robot stage measures) to "
+     "DIR/frame_000000.png ... and DIR/frames.ffconcat (ffmpeg: docs/run.md)",
+     nullptr},
+    {"render-fps", "N", "with --render: frames per second of run time", "10"},
+    {"render-size", "WxH", "with --render: frame size in pixels (two arms side by side)",
+     "640x480"},
     {"telemetry", "FILE", "latency telemetry file written at exit (overrides telemetry.file)",
      nullptr},
     {"no-gesture", nullptr, "start tracking at once instead of waiting for the flat-hand gesture",
@@ -354,11 +361,20 @@ int run(int argc, char** argv, int first) {
     config.hand_source = app::HandSource::video;
     config.video = args.get("video");
   }
+  app::RenderSettings render_settings;
   if (args.has("render")) {
-    return fail(
-        "--render: offscreen frames need the simulated robot renderer, which this build "
-        "does not have",
-        2);
+    render_settings.folder = args.get("render");
+    if (Status s = args.get_double("render-fps", render_settings.fps);
+        !s || !(render_settings.fps > 0.0 && render_settings.fps <= 1000.0)) {
+      return fail("--render-fps must be in (0, 1000] frames per second", 2);
+    }
+    if (Status s = app::parse_render_size(args.get("render-size"), render_settings.width,
+                                          render_settings.height);
+        !s) {
+      return fail(s.message(), 2);
+    }
+  } else if (args.has("render-fps") || args.has("render-size")) {
+    return fail("--render-fps and --render-size go with --render DIR", 2);
   }
   grpc_stream::ServerOptions grpc_options;
   if (args.has("grpc")) {
@@ -376,6 +392,11 @@ int run(int argc, char** argv, int first) {
     ro.operator_name = args.get("operator");
     ro.config_hash = app::config_hash(config, args.has("config") ? args.get("config") : "");
     if (Status s = recording.start(pipeline, ro, tap); !s) return fail(s.message(), 1);
+  }
+  // Before the loops start: a machine that cannot render says so now, not after the run.
+  app::RenderBridge render;
+  if (args.has("render")) {
+    if (Status s = render.start(pipeline, render_settings); !s) return fail(s.message(), 1);
   }
   grpc_stream::HandStreamChannel stream_channel;
   if (args.has("grpc")) tap.stream = &stream_channel;
@@ -433,6 +454,7 @@ int run(int argc, char** argv, int first) {
   keys.stop();
   server.stop();
   pipeline.stop();
+  (void)render.stop();  // a frame that could not be written is in its summary line
   if (recording.active()) {
     const Status r = recording.stop();
     const recorder::EpisodeStatus e = recording.episodes().status();
@@ -456,6 +478,7 @@ int run(int argc, char** argv, int first) {
   if (link_lost) std::fprintf(stderr, "ace run: %s\n", pipeline.failure().c_str());
   std::printf("\n");
   pipeline.print_summary(stdout);
+  if (render.active()) render.print_summary(stdout);
   if (!config.telemetry_file.empty()) {
     if (Status s = pipeline.write_telemetry(config.telemetry_file, ran); !s) {
       std::fprintf(stderr, "ace run: %s\n", s.message().c_str());

@@ -235,6 +235,14 @@ SentCommandRing& Pipeline::enable_recording() {
   return *record_ring_;
 }
 
+RobotStateChannel* Pipeline::enable_state_channel(int robot_side) {
+  const auto r = static_cast<std::size_t>(robot_side);
+  if (!robots_[r]) return nullptr;
+  if (!state_channels_[r]) state_channels_[r] = std::make_unique<RobotStateChannel>();
+  robots_[r]->set_state_channel(state_channels_[r].get());
+  return state_channels_[r].get();
+}
+
 Status Pipeline::enable_tap(const TapOutputs& outputs) {
   if (!built_ || started_) return Status::error("tap: after build(), before start()");
   if (tap_) return Status::error("tap: already enabled");

@@ -43,6 +43,9 @@ class Pipeline {
   Status build(const RunConfig& config);
   // For the recorder: sent commands (both arms) go to this ring. Call before start().
   SentCommandRing& enable_recording();
+  // For observers outside the loops (the renderer): each enabled robot arm publishes its
+  // measured state every control cycle; null for a disabled arm. Call before start().
+  RobotStateChannel* enable_state_channel(int robot_side);
   // For the recorder's exoskeleton and hand streams and the gRPC stream: adds the TapStage as
   // the control loop's last stage. Once, after build(), before start().
   Status enable_tap(const TapOutputs& outputs);
@@ -116,6 +119,7 @@ class Pipeline {
   std::array<std::unique_ptr<HandChannel>, 2> hand_channels_;
   std::array<std::unique_ptr<CommandRing>, 2> command_rings_;
   std::unique_ptr<SentCommandRing> record_ring_;
+  std::array<std::unique_ptr<RobotStateChannel>, 2> state_channels_;
   std::array<std::unique_ptr<ExoStage>, 2> exo_;
   std::array<std::unique_ptr<HandStage>, 2> hands_;
   std::unique_ptr<MotionStage> motion_;

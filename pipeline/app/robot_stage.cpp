@@ -54,6 +54,17 @@ void RobotStage::lose_link(RobotError e) noexcept {
   faults_.raise(AppFault::RobotLinkLost);
 }
 
+void RobotStage::publish_state() noexcept {
+  if (states_ == nullptr) return;
+  robot::RobotState s = state_;
+  // Backends without hand feedback (the xArm's Ability hands): show what was commanded.
+  if (s.hand_count == 0 && out_.hand_count > 0) {
+    s.hand_count = out_.hand_count;
+    s.hand = out_.hand;
+  }
+  states_->write(s);
+}
+
 void RobotStage::step(const CycleInfo& cycle) noexcept {
   CommandMsg m;
   while (in_.try_pop(m)) {
@@ -65,6 +76,7 @@ void RobotStage::step(const CycleInfo& cycle) noexcept {
     lose_link(e);
     return;
   }
+  publish_state();
   if (config_.send_every > 1 && cycle.cycle % static_cast<std::uint64_t>(config_.send_every) != 0) {
     return;
   }

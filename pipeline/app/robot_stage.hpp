@@ -8,6 +8,7 @@
 #include <atomic>
 #include <functional>
 
+#include "firmware_like/latest_value.hpp"
 #include "firmware_like/stage.hpp"
 #include "hal/robot/command_chain.hpp"
 #include "hal/robot/robot_backend.hpp"
@@ -28,6 +29,10 @@ struct SentCommand {
 };
 using SentCommandMsg = Stamped<SentCommand>;
 using SentCommandRing = SpscRing<SentCommandMsg, 1024>;
+
+// The newest measured state of one arm, for an observer outside the loops (the renderer of
+// `ace run --render`). Hand joints the robot does not report carry the last hand command sent.
+using RobotStateChannel = LatestValue<robot::RobotState>;
 
 // A backend that also walks a mobile base (B1 + Z1). The stage hands it the command's base
 // velocity with each arm command it sends: a held (stale) command sends zero, so the base
@@ -63,6 +68,8 @@ class RobotStage final : public Stage {
   void trigger_estop() noexcept { chain_.trigger_estop(); }
   // The recorder seam: sent commands go to this ring when set (before start).
   void set_record_ring(SentCommandRing* ring) noexcept { record_ = ring; }
+  // The observer seam: every polled state goes to this channel when set (before start).
+  void set_state_channel(RobotStateChannel* channel) noexcept { states_ = channel; }
   // The base seam: set before start for a backend that drives a base.
   void set_base_drive(BaseDrive* base) noexcept { base_ = base; }
 
@@ -110,7 +117,10 @@ class RobotStage final : public Stage {
   std::atomic<std::uint64_t> sent_{0};
   std::uint64_t holds_ = 0;
   robot::ChainReasons reasons_seen_ = 0;
+  void publish_state() noexcept;
+
   SentCommandRing* record_ = nullptr;
+  RobotStateChannel* states_ = nullptr;
   BaseDrive* base_ = nullptr;
   SequenceCounter record_seq_;
   std::atomic<Nanos> live_e2e_{0};
