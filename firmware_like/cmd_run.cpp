@@ -10,6 +10,7 @@
 #include <cstring>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "firmware_like/alloc_guard.hpp"
@@ -180,6 +181,10 @@ constexpr cli::Option kOptions[] = {
     {"record", "DIR",
      "record episodes to DIR/episode_<n>.hdf5 (every stream; the first starts at once, keys "
      "and gRPC start more)",
+     nullptr},
+    {"record-jpeg", "QUALITY",
+     "with --record --video: store the camera frames as JPEG of this quality (1..100), or raw "
+     "(0) (overrides record.jpeg_quality, default 90)",
      nullptr},
     {"record-wait", nullptr,
      "with --record: the first episode waits for the r key or gRPC StartEpisode", nullptr},
@@ -354,6 +359,12 @@ int run(int argc, char** argv, int first) {
     config.hand_source = app::HandSource::video;
     config.video = args.get("video");
   }
+  if (args.has("record-jpeg")) {
+    long quality = 0;
+    if (!args.get_int("record-jpeg", quality) || quality < 0 || quality > 100)
+      return fail("--record-jpeg needs a JPEG quality 1..100, or 0 for raw frames", 2);
+    config.record.jpeg_quality = static_cast<int>(quality);
+  }
   if (args.has("render")) {
     return fail(
         "--render: offscreen frames need the simulated robot renderer, which this build "
@@ -440,13 +451,15 @@ int run(int argc, char** argv, int first) {
                 static_cast<unsigned long long>(e.recorded), args.get("record").c_str(),
                 e.path.empty() ? "none" : e.path.c_str(), recorder::to_string(e.outcome),
                 r ? "" : "; ", r ? "" : r.message().c_str());
-    const char* names[] = {"control", "exo", "hand"};
-    const recorder::StreamCounts counts[] = {e.control, e.exo, e.hand};
-    for (int i = 0; i < 3; ++i) {
-      std::printf("  %-8s offered %llu, written %llu, dropped %llu\n", names[i],
-                  static_cast<unsigned long long>(counts[i].offered),
-                  static_cast<unsigned long long>(counts[i].written),
-                  static_cast<unsigned long long>(counts[i].dropped));
+    std::vector<std::pair<std::string, recorder::StreamCounts>> streams = {
+        {"control", e.control}, {"exo", e.exo}, {"hand", e.hand}};
+    for (std::size_t i = 0; i < recording.cameras().size() && i < recorder::kMaxCameras; ++i)
+      streams.emplace_back(recording.cameras()[i], e.cameras[i]);
+    for (const auto& [name, counts] : streams) {
+      std::printf("  %-8s offered %llu, written %llu, dropped %llu\n", name.c_str(),
+                  static_cast<unsigned long long>(counts.offered),
+                  static_cast<unsigned long long>(counts.written),
+                  static_cast<unsigned long long>(counts.dropped));
     }
   }
   if (tty) std::printf("\n");

@@ -19,6 +19,11 @@ Status HandStage::configure() {
     VideoFeederConfig vc;
     vc.path = config_.video;
     vc.capacity = config_.ring_capacity;
+    if (record_sink_ != nullptr) {
+      vc.record_width = record_width_;
+      vc.record_height = record_height_;
+      vc.record_sink = record_sink_;
+    }
     feeder_ = std::make_unique<VideoFeeder>();
     if (Status s = feeder_->configure(vc); !s) return s;
   }
@@ -138,6 +143,9 @@ void HandStage::step_video() noexcept {
   }
   if (f.present) ++tracking_.with_hand;
   publish(msg, t0, frame.capture);
+  // After the hand is published, so the copy (up to 900 KB) adds nothing to its latency.
+  if (record_sink_ != nullptr && frame.record != nullptr)
+    (void)record_sink_->offer_image(record_camera_, *frame.record);
 }
 
 void print_video_summary(std::FILE* out, const HandStage& stage) {

@@ -10,6 +10,10 @@
 // hand tracker (pipeline/hand/hand_tracker.hpp) on the newest frame of a VideoFeeder, at most
 // one tracker pass per cycle, one message per new frame, stamped with the frame's capture time.
 // The models load and the feeder's ring is allocated at configure(); step() allocates nothing.
+//
+// Recording (record_frames()): each frame the tracker takes is also offered, scaled to the
+// recording size by the feeder's thread, to one camera stream of the recorder; the vision loop
+// is that stream's only producer, and a full ring drops the frame and counts it.
 
 #include <atomic>
 #include <cstdio>
@@ -64,6 +68,15 @@ class HandStage final : public Stage {
   void set_hand_visible(bool visible) noexcept {
     visible_.store(visible, std::memory_order_relaxed);
   }
+  // Before configure() (RecordBridge::start), source video only: the frames this stage tracks
+  // go to camera `camera` of `sink`, scaled to width x height.
+  void record_frames(recorder::RecordSink& sink, std::size_t camera, int width,
+                     int height) noexcept {
+    record_sink_ = &sink;
+    record_camera_ = camera;
+    record_width_ = width;
+    record_height_ = height;
+  }
   int joint_count() const noexcept { return joints_; }
   const retarget::VectorRetargeter* retargeter() const noexcept { return retargeter_.get(); }
   // Source video only (null otherwise). Counters: the vision loop's thread, or after stop.
@@ -95,6 +108,9 @@ class HandStage final : public Stage {
   std::unique_ptr<hand::HandTracker> tracker_;
   hand::HandResult result_;
   HandTrackingCounters tracking_;
+  recorder::RecordSink* record_sink_ = nullptr;
+  std::size_t record_camera_ = 0;
+  int record_width_ = 0, record_height_ = 0;
 };
 
 // One summary line for a video-fed hand stage: frames, hands found, tracker time, ring counters.

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "pipeline/recorder/jpeg_codec.hpp"
+
 namespace ace::app {
 
 std::string file_hash(const std::string& path) {
@@ -101,6 +103,33 @@ Status RecordBridge::start(Pipeline& pipeline, const RecordOptions& options, Tap
   e.wrist_count = std::max<std::size_t>(wrists, 1);
   e.record_hand = hands > 0;
   e.hand_count = std::max<std::size_t>(hands, 1);
+  // One video is one camera, on the wrist of the exoskeleton arm whose hand it shows.
+  HandStage* camera_stage = nullptr;
+  cameras_.clear();
+  for (int s = 0; s < 2 && config.hand_source == HandSource::video; ++s) {
+    if (pipeline.hand_stage(s) == nullptr) continue;
+    camera_stage = pipeline.hand_stage(s);
+    cameras_ = {std::string(s == 0 ? "left" : "right") + "_wrist"};
+  }
+  const RecordSettings& rs = config.record;
+  std::string cameras_note = config.hand_source == HandSource::scripted
+                                 ? "none: the hands are scripted, no camera delivers frames"
+                                 : "none: this run's hand source delivers no camera frames";
+  if (camera_stage != nullptr) {
+    if (rs.jpeg_quality > 0 && !recorder::jpeg_available()) {
+      return Status::error(
+          "record: JPEG frames need OpenCV's image codecs, which this build lacks; record raw "
+          "frames with record.jpeg_quality: 0 (or --record-jpeg 0)");
+    }
+    e.cameras = {{cameras_[0], static_cast<std::size_t>(rs.image_width),
+                  static_cast<std::size_t>(rs.image_height)}};
+    e.jpeg_quality = rs.jpeg_quality;
+    cameras_note = cameras_[0] + ": the frames of " + config.video +
+                   " the hand tracker took, scaled to " + std::to_string(rs.image_width) + "x" +
+                   std::to_string(rs.image_height) + ", " +
+                   (rs.jpeg_quality > 0 ? "JPEG quality " + std::to_string(rs.jpeg_quality)
+                                        : std::string("raw RGB"));
+  }
   recorder::EpisodeMetadata& md = e.metadata;
   md.platform = config.platform;
   md.config_hash = options.config_hash;
@@ -113,15 +142,15 @@ Status RecordBridge::start(Pipeline& pipeline, const RecordOptions& options, Tap
       {"exo_sides", exo_sides.empty() ? "none" : exo_sides},
       {"hand_sides", hand_sides.empty() ? "none" : hand_sides},
       {"hand_source", to_string(config.hand_source)},
-      {"cameras", config.hand_source == HandSource::scripted
-                      ? "none: the hands are scripted, no camera delivers frames"
-                      : "none: this run's hand source delivers no camera frames"},
+      {"cameras", cameras_note},
   };
 
   recorder_ = std::make_unique<recorder::Recorder>();
   record_ = std::make_unique<recorder::ControlRecord>();
   episodes_ = std::make_unique<recorder::EpisodeControl>(*recorder_, session);
   tap.sink = &recorder_->sink();
+  if (camera_stage != nullptr)
+    camera_stage->record_frames(recorder_->sink(), 0, rs.image_width, rs.image_height);
   ring_ = &pipeline.enable_recording();
   quit_.store(false);
   thread_ = std::thread([this] { run(); });

@@ -12,8 +12,12 @@
 //   hand     every new hand frame: both hands' keypoints (NaN while a hand is not seen)
 //            (TapStage, the control loop's last stage, is the producer of these two)
 //
-// No ace run hand source delivers camera images (the scripted hands have none), so the
-// episodes carry no /observations/images; the root attribute `cameras` says why.
+//   camera   with --video: every frame the hand tracker took, scaled to record.image_width x
+//            image_height by the video feeder's thread and offered by the vision loop
+//            (HandStage::record_frames) as /observations/images/<side>_wrist, stamped with its
+//            capture time; raw or JPEG (record.jpeg_quality) on the recorder's writer thread.
+//            The scripted hands have no camera: their episodes carry no images, and the root
+//            attribute `cameras` says why.
 // Nothing here touches the control loop: a slow disk fills the recorder's rings (and drops,
 // counted per stream), never the pipeline's.
 
@@ -21,6 +25,7 @@
 #include <memory>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "firmware_like/status.hpp"
 #include "pipeline/app/pipeline.hpp"
@@ -59,6 +64,8 @@ class RecordBridge {
   recorder::Recorder& recorder() noexcept { return *recorder_; }
   bool active() const noexcept { return episodes_ != nullptr; }
   std::uint64_t control_rows() const noexcept { return records_.load(std::memory_order_relaxed); }
+  // Camera stream i of the episodes is cameras()[i] (empty without --video).
+  const std::vector<std::string>& cameras() const noexcept { return cameras_; }
 
  private:
   void run();
@@ -72,6 +79,7 @@ class RecordBridge {
   std::array<SentCommand, 2> last_{};
   std::array<std::size_t, 2> width_{};
   int trigger_arm_ = 1;
+  std::vector<std::string> cameras_;
   std::atomic<bool> quit_{false};
   std::atomic<std::uint64_t> records_{0};
   std::thread thread_;

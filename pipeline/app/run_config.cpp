@@ -6,6 +6,7 @@
 #include "hal/net/udp_socket.hpp"
 #include "pipeline/app/yaml_map.hpp"
 #include "pipeline/mapping/mode_mapper.hpp"
+#include "pipeline/recorder/records.hpp"
 
 namespace ace::app {
 
@@ -316,8 +317,8 @@ Status check_backend_keys(const YamlMap& robot, const RunConfig& c) {
 }
 
 Status read_all(const YamlMap& root, RunConfig& c) {
-  if (Status s =
-          root.check_keys({"platform", "loops", "exo", "hand", "mapping", "robot", "telemetry"});
+  if (Status s = root.check_keys(
+          {"platform", "loops", "exo", "hand", "mapping", "robot", "record", "telemetry"});
       !s)
     return s;
   if (Status s = root.read("platform", c.platform); !s) return s;
@@ -401,6 +402,17 @@ Status read_all(const YamlMap& root, RunConfig& c) {
   if (Status s = check_backend_keys(robot, c); !s) return s;
   c.base = base_control == "hand_gestures" ? BaseControl::hand_gestures : BaseControl::none;
 
+  YamlMap record;
+  if (Status s = root.map("record", record); !s) return s;
+  if (Status s = record.check_keys({"image_width", "image_height", "jpeg_quality"}); !s) return s;
+  constexpr int kMaxWidth = static_cast<int>(recorder::kMaxImageWidth);
+  constexpr int kMaxHeight = static_cast<int>(recorder::kMaxImageHeight);
+  for (Status s : {record.read("image_width", c.record.image_width, 8, kMaxWidth),
+                   record.read("image_height", c.record.image_height, 8, kMaxHeight),
+                   record.read("jpeg_quality", c.record.jpeg_quality, 0, 100)}) {
+    if (!s) return s;
+  }
+
   YamlMap telemetry;
   if (Status s = root.map("telemetry", telemetry); !s) return s;
   if (Status s = telemetry.check_keys({"file"}); !s) return s;
@@ -475,6 +487,17 @@ Status validate(const RunConfig& c) {
   }
   if (c.hand_source == HandSource::video && c.video.empty()) {
     return Status::error("hand.video: required with hand.source video");
+  }
+  if (c.record.image_width < 8 ||
+      c.record.image_width > static_cast<int>(recorder::kMaxImageWidth) ||
+      c.record.image_height < 8 ||
+      c.record.image_height > static_cast<int>(recorder::kMaxImageHeight)) {
+    return Status::error("record.image_width x record.image_height must be 8x8 .. " +
+                         std::to_string(recorder::kMaxImageWidth) + "x" +
+                         std::to_string(recorder::kMaxImageHeight));
+  }
+  if (c.record.jpeg_quality < 0 || c.record.jpeg_quality > 100) {
+    return Status::error("record.jpeg_quality must be 0 (raw frames) or 1..100");
   }
   if (c.base == BaseControl::hand_gestures && !c.exo[0].enabled) {
     return Status::error(

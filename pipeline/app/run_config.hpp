@@ -82,6 +82,15 @@ struct RobotArmSettings {
   H1ArmSettings h1;  // h1_can
 };
 
+// record: what `ace run --record` keeps of the camera (docs/recording.md). The frames the hand
+// tracker saw are scaled to this fixed size, so that every episode of a dataset has one shape
+// and the recorder's preallocated image slots (at most 640x480) hold them.
+struct RecordSettings {
+  int image_width = 640;  // ACT/ALOHA's 480x640 frames
+  int image_height = 480;
+  int jpeg_quality = 90;  // 1..100: one JPEG per frame on the writer thread; 0: raw frames
+};
+
 struct RunConfig {
   std::string source = "built-in simulated rig";
   std::string platform = "xarm7_ability";
@@ -126,6 +135,8 @@ struct RunConfig {
   BaseControl base = BaseControl::none;
   double base_speed = 0.3;  // [m/s] fixed walking speed of the gesture command
   B1Z1Settings b1z1;        // b1z1_udp
+
+  RecordSettings record;
 
   std::string telemetry_file = "build/ace-run-latency.txt";
 };

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "hal/camera/file_source.hpp"
+#include "pipeline/app/frame_scaler.hpp"
 
 namespace ace::app {
 
@@ -20,6 +21,15 @@ Status VideoFeeder::configure(const VideoFeederConfig& config) {
   stop();
   if (config.capacity < 2 || config.capacity > 64) {
     return Status::error("video ring: capacity must be 2..64 frames");
+  }
+  const bool record = config.record_width > 0 || config.record_height > 0;
+  if (record && (config.record_width <= 0 || config.record_height <= 0 ||
+                 config.record_width > static_cast<int>(recorder::kMaxImageWidth) ||
+                 config.record_height > static_cast<int>(recorder::kMaxImageHeight) ||
+                 config.record_sink == nullptr)) {
+    return Status::error("video ring: the recording size must be 1x1 .. " +
+                         std::to_string(recorder::kMaxImageWidth) + "x" +
+                         std::to_string(recorder::kMaxImageHeight) + ", with a record sink");
   }
   if (!camera::FileSource::available()) {
     return Status::error("video " + config.path +
@@ -40,6 +50,14 @@ Status VideoFeeder::configure(const VideoFeederConfig& config) {
                          std::to_string(n.height) + ", larger than the frame ring's " +
                          std::to_string(config.max_width) + "x" +
                          std::to_string(config.max_height));
+  }
+  record_width_ = record ? config.record_width : 0;
+  record_height_ = record ? config.record_height : 0;
+  record_sink_ = record ? config.record_sink : nullptr;
+  records_.clear();
+  if (record) {
+    for (int i = 0; i < config.capacity; ++i)
+      records_.push_back(std::make_unique<recorder::ImageRecord>());
   }
   width_ = n.width;
   height_ = n.height;
@@ -117,6 +135,13 @@ void VideoFeeder::run() noexcept {
     }
     slot.capture = frame.timestamp;
     slot.sequence = frame.sequence;
+    slot.record = nullptr;
+    if (record_sink_ != nullptr && record_sink_->recording()) {
+      recorder::ImageRecord& scaled = *records_[head % capacity];
+      scale_rgb(slot.rgb, scaled.rgb, record_width_, record_height_);
+      scaled.stamp_ns = frame.timestamp;
+      slot.record = &scaled;
+    }
     head_.store(head + 1, std::memory_order_release);
   }
 }

@@ -12,6 +12,11 @@
 // The ring is single-producer single-consumer. The consumer keeps the slot it took until its
 // next take, so the producer fills at most capacity - 1 other slots; when those are full the
 // new frame is dropped (counted), as a camera drops frames nobody reads.
+//
+// For `ace run --record` the feeder also keeps, beside each slot, a copy of the frame scaled to
+// the recording size in the recorder's own record type (frame_scaler.hpp): the scaling costs a
+// few milliseconds, which this thread can spend and the vision loop cannot. The loop then only
+// copies that record into the recorder's ring. Frames are scaled only while an episode records.
 
 #include <atomic>
 #include <cstdint>
@@ -23,6 +28,7 @@
 #include "firmware_like/clock.hpp"
 #include "firmware_like/status.hpp"
 #include "pipeline/hand/image_view.hpp"
+#include "pipeline/recorder/record_sink.hpp"
 
 namespace ace::app {
 
@@ -32,12 +38,20 @@ struct VideoFeederConfig {
   int max_width = 1920;  // the ring's slots hold frames up to this size
   int max_height = 1080;
   double folder_fps = 30.0;  // playback rate of an image folder
+  // Recording: a copy of each frame scaled to record_width x record_height (at most
+  // recorder::kMaxImageWidth x kMaxImageHeight) while `record_sink` records; 0 x 0: none.
+  int record_width = 0;
+  int record_height = 0;
+  const recorder::RecordSink* record_sink = nullptr;
 };
 
 struct VideoFrame {
   hand::RgbImageView rgb;
   Nanos capture = 0;  // CLOCK_MONOTONIC when the frame was decoded (its "capture")
   std::uint32_t sequence = 0;
+  // The scaled copy, stamped with the capture time; null when the frame was decoded while no
+  // episode recorded. Valid as long as `rgb`.
+  const recorder::ImageRecord* record = nullptr;
 };
 
 struct VideoFeederCounters {
@@ -86,6 +100,9 @@ class VideoFeeder {
   std::unique_ptr<Source> source_;
   std::vector<std::uint8_t> storage_;
   std::vector<VideoFrame> slots_;
+  std::vector<std::unique_ptr<recorder::ImageRecord>> records_;  // one per slot, when recording
+  int record_width_ = 0, record_height_ = 0;
+  const recorder::RecordSink* record_sink_ = nullptr;
   std::size_t slot_bytes_ = 0;
   int width_ = 0, height_ = 0;
   double period_s_ = 0;
