@@ -22,9 +22,11 @@ constexpr int kExitUsage = 2;
 
 void usage(std::FILE* out) {
   std::fprintf(out,
-               "usage: ace episode info <file>    streams, lengths, duration, rates, attributes\n"
-               "       ace episode check <file>   validate the layout; exit 0 when valid, 1 "
-               "otherwise\n");
+               "usage: ace episode info <file>    streams, lengths, duration, rates, attributes, "
+               "camera frames\n"
+               "       ace episode check <file>   validate the layout (every JPEG frame's "
+               "header too);\n"
+               "                                  exit 0 when valid, 1 otherwise\n");
 }
 
 std::string shape_text(const recorder::DatasetSummary& d) {
@@ -50,6 +52,15 @@ int inspect(const std::string& path, bool check_only) {
     for (const auto& s : report.streams)
       std::printf("  %-12s %10llu rows  %9.3f s  %9.2f Hz\n", s.name.c_str(),
                   static_cast<unsigned long long>(s.rows), s.duration_s, s.rate_hz);
+    if (!report.images.empty()) std::printf("images:\n");
+    for (const auto& i : report.images) {
+      const double mb = static_cast<double>(i.bytes) / 1e6;
+      std::printf("  %-12s %10llu frames %5llux%-5llu %-4s %9.2f MB (%.1f KB per frame)\n",
+                  i.camera.c_str(), static_cast<unsigned long long>(i.frames),
+                  static_cast<unsigned long long>(i.width),
+                  static_cast<unsigned long long>(i.height), i.encoding.c_str(), mb,
+                  i.frames > 0 ? mb * 1e3 / static_cast<double>(i.frames) : 0.0);
+    }
     std::printf("datasets:\n");
     for (const auto& d : report.datasets)
       std::printf("  %-34s %-22s %s\n", d.path.c_str(), shape_text(d).c_str(), d.element.c_str());

@@ -1,5 +1,6 @@
 #include "pipeline/recorder/episode_inspect.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstring>
@@ -12,6 +13,7 @@
 #if __has_include(<hdf5.h>)
 #include "pipeline/recorder/h5_attributes.hpp"
 #include "pipeline/recorder/h5_handle.hpp"
+#include "pipeline/recorder/jpeg_header.hpp"
 #define ACE_RECORDER_HDF5 1
 #endif
 
@@ -129,6 +131,89 @@ void check_member(hid_t file, const Expected& e, std::uint64_t rows, bool requir
                        " rows but its timestamps have " + std::to_string(rows));
 }
 
+const DatasetSummary* find_dataset(const EpisodeReport& r, const std::string& path) {
+  for (const auto& d : r.datasets) {
+    if (d.path == path) return &d;
+  }
+  return nullptr;
+}
+
+// Every JPEG row must be a JPEG of the size the dataset declares. Only the headers are parsed,
+// so this holds in builds without a JPEG decoder; the first bad frame is reported.
+void check_jpeg_rows(hid_t file, const std::string& path, ImageSummary& img, EpisodeReport& r) {
+  H5Id ds(H5Dopen2(file, path.c_str(), H5P_DEFAULT));
+  if (!ds.valid()) return;
+  const auto encoding = read_attribute_text(ds.get(), "encoding");
+  if (encoding.value_or("") != "jpeg")
+    r.errors.push_back(path + ": attribute 'encoding' is " +
+                       (encoding ? "'" + *encoding + "'" : std::string("missing")) +
+                       ", expected 'jpeg'");
+  const auto width = read_int_attribute(ds.get(), "width");
+  const auto height = read_int_attribute(ds.get(), "height");
+  if (!width || !height || *width <= 0 || *height <= 0) {
+    r.errors.push_back(path + ": attributes 'width' and 'height' must give the frame size");
+    return;
+  }
+  img.width = static_cast<std::uint64_t>(*width);
+  img.height = static_cast<std::uint64_t>(*height);
+  H5Id row_type(H5Tvlen_create(H5T_NATIVE_UINT8));
+  H5Id file_space(H5Dget_space(ds.get()));
+  if (!row_type.valid() || !file_space.valid()) return;
+  constexpr hsize_t kBatch = 32;
+  std::vector<hvl_t> rows(kBatch);
+  for (hsize_t first = 0; first < img.frames; first += kBatch) {
+    hsize_t count[1] = {std::min<hsize_t>(kBatch, img.frames - first)}, start[1] = {first};
+    H5Id mem(H5Screate_simple(1, count, nullptr));
+    if (!mem.valid() ||
+        H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr) < 0 ||
+        H5Dread(ds.get(), row_type.get(), mem.get(), file_space.get(), H5P_DEFAULT, rows.data()) <
+            0) {
+      r.errors.push_back(path + ": frames from " + std::to_string(first) + " unreadable (" +
+                         hdf5_reason() + ")");
+      return;
+    }
+    std::string bad;
+    for (hsize_t i = 0; i < count[0] && bad.empty(); ++i) {
+      const auto* bytes = static_cast<const std::uint8_t*>(rows[i].p);
+      img.bytes += rows[i].len;
+      int w = 0, h = 0;
+      const std::string frame = path + ": frame " + std::to_string(first + i);
+      if (!jpeg_frame_size(bytes, rows[i].len, w, h))
+        bad = frame + " is not a JPEG (" + std::to_string(rows[i].len) + " bytes)";
+      else if (static_cast<std::uint64_t>(w) != img.width ||
+               static_cast<std::uint64_t>(h) != img.height)
+        bad = frame + " is " + std::to_string(w) + "x" + std::to_string(h) + ", the dataset says " +
+              std::to_string(img.width) + "x" + std::to_string(img.height);
+    }
+    H5Dvlen_reclaim(row_type.get(), mem.get(), H5P_DEFAULT, rows.data());
+    if (!bad.empty()) {
+      r.errors.push_back(bad);
+      return;
+    }
+  }
+}
+
+void check_images(hid_t file, const std::string& camera, bool jpeg, EpisodeReport& r) {
+  const std::string path = "/observations/images/" + camera;
+  const DatasetSummary* d = find_dataset(r, path);
+  if (d == nullptr || d->shape.empty()) return;  // reported as missing or unreadable
+  ImageSummary img;
+  img.camera = camera;
+  img.encoding = jpeg ? "jpeg" : "raw";
+  img.frames = d->shape[0];
+  if (!jpeg && d->shape.size() == 4) {
+    img.height = d->shape[1];
+    img.width = d->shape[2];
+    img.bytes = img.frames * img.height * img.width * 3;
+    if (img.width == 0 || img.height == 0) r.errors.push_back(path + ": frames of size 0");
+    if (d->element != "uint8")
+      r.errors.push_back(path + ": element type " + d->element + ", expected uint8");
+  } else if (jpeg && d->shape.size() == 1 && d->element == "vlen uint8") {
+    check_jpeg_rows(file, path, img, r);
+  }
+  r.images.push_back(img);
+}
+
 void check_stream(hid_t file, const std::string& name, EpisodeReport& r) {
   const std::string stamps = "/timestamps/" + name;
   DatasetSummary d;
@@ -183,6 +268,7 @@ void check_stream(hid_t file, const std::string& name, EpisodeReport& r) {
       check_member(file, {image.c_str(), 1, 0, H5T_VLEN}, s.rows, true, r);
     else
       check_member(file, {image.c_str(), 4, 3, H5T_INTEGER}, s.rows, true, r);
+    check_images(file, name, jpeg, r);
   }
 }
 

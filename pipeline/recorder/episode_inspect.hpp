@@ -26,11 +26,21 @@ struct StreamSummary {
   double rate_hz = 0;     // (rows - 1) / duration
 };
 
+// One camera's frames: /observations/images/<camera>.
+struct ImageSummary {
+  std::string camera;
+  std::uint64_t frames = 0;
+  std::uint64_t width = 0, height = 0;
+  std::string encoding;     // "raw" (T x H x W x 3 uint8) or "jpeg" (one vlen uint8 row each)
+  std::uint64_t bytes = 0;  // stored frame bytes: the JPEG rows, or T * H * W * 3
+};
+
 struct EpisodeReport {
   bool complete = false;
   std::vector<std::pair<std::string, std::string>> attributes;
   std::vector<DatasetSummary> datasets;
   std::vector<StreamSummary> streams;
+  std::vector<ImageSummary> images;
   std::vector<std::string> errors;  // layout violations; empty means the file passes check
 };
 
