@@ -91,3 +91,21 @@ TEST(RunConfig, CrossKeyRules) {
                   error_of("mapping:\n  left: {radius: 0.001}\n").c_str());
   STRCMP_CONTAINS("hand.video: required", error_of("hand: {source: video}\n").c_str());
 }
+
+TEST(RunConfig, RecordKeysSetTheCameraFramesOfTheEpisodes) {
+  app::RunConfig c = app::default_run_config();
+  CHECK_EQUAL(640, c.record.image_width);  // ACT/ALOHA's 480 x 640, JPEG quality 90
+  CHECK_EQUAL(480, c.record.image_height);
+  CHECK_EQUAL(90, c.record.jpeg_quality);
+  const Status s = app::parse_run_config(
+      "record:\n  image_width: 320\n  image_height: 240\n  jpeg_quality: 0\n", "r.yaml", c);
+  if (!s) FAIL(s.message().c_str());
+  CHECK_EQUAL(320, c.record.image_width);
+  CHECK_EQUAL(240, c.record.image_height);
+  CHECK_EQUAL(0, c.record.jpeg_quality);
+  STRCMP_CONTAINS("key 'record.image_width': must be in [8, 640] (got 1280)",
+                  error_of("record:\n  image_width: 1280\n").c_str());
+  STRCMP_CONTAINS("key 'record.jpeg_quality': must be in [0, 100]",
+                  error_of("record:\n  jpeg_quality: 101\n").c_str());
+  STRCMP_CONTAINS("key 'record.fps': unknown key", error_of("record:\n  fps: 30\n").c_str());
+}

@@ -17,56 +17,21 @@
 #include "pipeline/app/hand_stage.hpp"
 #include "pipeline/app/pipeline.hpp"
 #include "pipeline/hand/interpreter.hpp"
+#include "test/app/reference_video.hpp"
 
 #include <CppUTest/TestHarness.h>
 // After TestHarness.h, which it needs.
 #include <CppUTest/MemoryLeakWarningPlugin.h>
 
 using namespace ace;
+using ace::app_test::model_dir;
+using ace::app_test::reference_video;
+using ace::app_test::video_run_possible;
 
 namespace {
 
 void sleep_ms(int ms) {
   std::this_thread::sleep_for(std::chrono::milliseconds(ms));
-}
-
-bool exists(const std::string& path) {
-  return std::ifstream(path).good();
-}
-
-// The reference video under $ACE_SHARED_DIR, or the shared folder beside the checkout (main
-// tree or worktree); "" when absent.
-std::string reference_video() {
-  const char* env = std::getenv("ACE_SHARED_DIR");
-  std::vector<std::string> roots;
-  if (env != nullptr && *env != '\0') roots.emplace_back(env);
-  roots.emplace_back("../shared");
-  roots.emplace_back("../../shared");
-  for (const std::string& r : roots) {
-    const std::string v = r + "/reference/media/human_hand_video.mp4";
-    if (exists(v)) return v;
-  }
-  return "";
-}
-
-std::string model_dir() {
-  const char* env = std::getenv("ACE_MODEL_DIR");
-  return env != nullptr && *env != '\0' ? env : "build/models";
-}
-
-// Skips (with a note) unless the video, the models and the inference backend are all here.
-bool video_run_possible(const char* test) {
-  std::string why;
-  if (reference_video().empty()) {
-    why = "reference/media/human_hand_video.mp4 not found (set ACE_SHARED_DIR)";
-  } else if (!exists(model_dir() + "/hand_landmark_full.tflite")) {
-    why = "no hand models in " + model_dir() + " (scripts/fetch-models)";
-  } else if (!hand::Interpreter::backend_available()) {
-    why = "this build has no XNNPACK backend";
-  }
-  if (why.empty()) return true;
-  UT_PRINT((std::string("SKIPPED ") + test + ": " + why).c_str());
-  return false;
 }
 
 double distance(const hand::Point3& a, const hand::Point3& b) {
