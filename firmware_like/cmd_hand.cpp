@@ -224,6 +224,10 @@ int hand(int argc, char** argv, int first) {
   AnnotatedVideo video_out;
 
   install_stop_signal_handlers();
+  if (source.live()) {
+    std::printf("tracking: Ctrl-C%s stops\n", window.is_open() ? " or q/Esc in the window" : "");
+    std::fflush(stdout);
+  }
   const Nanos timeout = static_cast<Nanos>(timeout_s * 1e9);
   std::vector<double> detection_ms, tracking_ms, latency_ms;
   int frames = 0, with_hand = 0, side_matched = 0, wrist_ok = 0, detections = 0, lost = 0;

@@ -2,6 +2,7 @@
 // as an image folder give the same keypoints), --show without a display and with Qt's offscreen
 // platform, the annotator's drawing, and the errors for bad sources and options.
 
+#include <signal.h>
 #include <sys/stat.h>
 
 #include <cstdlib>
@@ -227,4 +228,25 @@ TEST(CmdHand, BadSourcesAndOptionsAreClearErrors) {
   run = run_hand({"--help"});
   CHECK_EQUAL(0, run.exit_code);
   CHECK_TRUE_TEXT(run.has("usage: ace hand --source"), run.output.c_str());
+}
+
+TEST(CmdHand, CtrlCStopsARunAndItStillReports) {
+  const std::string video = video_for("CmdHand.CtrlCStopsARunAndItStillReports");
+  if (video.empty()) return;
+  const std::string csv = dir + "/interrupted.csv";
+  ace::hand::test::HandChild child =
+      ace::hand::test::start_hand({"--source", video, "--models", model_dir(), "--out", csv});
+  CHECK_TRUE(child.pid > 0);
+  // Some frames are through once the keypoint file's buffer has been flushed a first time.
+  for (int i = 0; i < 1000 && read_file(csv).size() < 8192; ++i) ::usleep(20 * 1000);
+  CHECK_EQUAL(0, ::kill(child.pid, SIGINT));
+  const HandRun run = child.finish();
+  CHECK_EQUAL_TEXT(0, run.exit_code, run.output.c_str());
+  CHECK_TRUE_TEXT(run.has(", stopped by a signal"), run.output.c_str());
+  CHECK_TRUE_TEXT(run.has("throughput"), run.output.c_str());
+  // Stopped well before the video's 621 frames, and every tracked frame is in the file.
+  const int lines = count_lines(read_file(csv));
+  CHECK_TRUE(lines > 1 && lines < 1 + 621);
+  CHECK_TRUE_TEXT(run.has("frames                 " + std::to_string(lines - 1) + " "),
+                  run.output.c_str());
 }

@@ -26,18 +26,41 @@ struct HandRun {
   bool has(const std::string& part) const { return output.find(part) != std::string::npos; }
 };
 
+// A command running in a child; finish() waits for it and collects its output.
+struct HandChild {
+  pid_t pid = -1;
+  std::string output_path;
+
+  std::string output_so_far() const {
+    std::ifstream in(output_path);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  HandRun finish() {
+    HandRun run;
+    int status = 0;
+    if (pid > 0 && ::waitpid(pid, &status, 0) == pid && WIFEXITED(status)) {
+      run.exit_code = WEXITSTATUS(status);
+    }
+    pid = -1;
+    run.output = output_so_far();
+    std::remove(output_path.c_str());
+    return run;
+  }
+};
+
 // env: name → value; an empty value removes the variable in the child.
-inline HandRun run_hand(std::vector<std::string> args,
-                        const std::vector<std::pair<std::string, std::string>>& env = {}) {
+inline HandChild start_hand(std::vector<std::string> args,
+                            const std::vector<std::pair<std::string, std::string>>& env = {}) {
   args.insert(args.begin(), {"ace", "hand"});
   const char* tmp = std::getenv("TMPDIR");
-  const std::string path = std::string(tmp != nullptr ? tmp : "/tmp") + "/ace_hand_out." +
-                           std::to_string(::getpid()) + ".txt";
+  static int runs = 0;
+  HandChild child;
+  child.output_path = std::string(tmp != nullptr ? tmp : "/tmp") + "/ace_hand_out." +
+                      std::to_string(::getpid()) + "." + std::to_string(++runs) + ".txt";
   std::fflush(stdout);
   std::fflush(stderr);
-  HandRun run;
-  const pid_t pid = ::fork();
-  if (pid == 0) {
+  child.pid = ::fork();
+  if (child.pid == 0) {
     for (const auto& [name, value] : env) {
       if (value.empty()) {
         ::unsetenv(name.c_str());
@@ -45,9 +68,12 @@ inline HandRun run_hand(std::vector<std::string> args,
         ::setenv(name.c_str(), value.c_str(), 1);
       }
     }
-    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+    const int fd =
+        ::open(child.output_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
     ::dup2(fd, 1);
     ::dup2(fd, 2);
+    // Unbuffered, so output_so_far() sees each line as it is printed.
+    std::setvbuf(stdout, nullptr, _IONBF, 0);
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -56,14 +82,21 @@ inline HandRun run_hand(std::vector<std::string> args,
     std::fflush(stderr);
     ::_exit(rc);
   }
-  if (pid < 0) return run;
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  if (WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
-  std::ifstream in(path);
-  run.output.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  std::remove(path.c_str());
-  return run;
+  return child;
+}
+
+inline HandRun run_hand(std::vector<std::string> args,
+                        const std::vector<std::pair<std::string, std::string>>& env = {}) {
+  return start_hand(std::move(args), env).finish();
+}
+
+// Waits (bounded) until the child's output contains `part`.
+inline bool wait_for_output(const HandChild& child, const std::string& part, int timeout_ms) {
+  for (int waited = 0; waited < timeout_ms; waited += 20) {
+    if (child.output_so_far().find(part) != std::string::npos) return true;
+    ::usleep(20 * 1000);
+  }
+  return false;
 }
 
 }  // namespace ace::hand::test
