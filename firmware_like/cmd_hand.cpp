@@ -278,7 +278,11 @@ int hand(int argc, char** argv, int first) {
     if (was_present && !result.hand_present) ++lost;
     was_present = result.hand_present;
     const double t_s = static_cast<double>(source.stamp() - first_stamp) / 1e9;
-    if (out.is_open()) out << hand::format_keypoint_record(hand::record_from(result, frames, t_s));
+    if (out.is_open()) {
+      out << hand::format_keypoint_record(hand::record_from(result, frames, t_s));
+      // A camera run ends whenever the user or the camera says so: keep the file whole to here.
+      if (source.live()) out.flush();
+    }
     rate.tick(done);
     ++frames;
     if (annotate || window.is_open()) {
