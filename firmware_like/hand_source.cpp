@@ -111,6 +111,8 @@ NextFrame HandSource::next(Nanos deadline) {
 
 NextFrame HandSource::next_camera(Nanos deadline) {
   camera::Frame frame, newer, rgb;
+  const Nanos period = static_cast<Nanos>(1e9 / rate_);
+  bool waited_for_fresh = false;
   for (;;) {
     camera::CaptureResult r = camera_->wait(frame, deadline);
     if (r == camera::CaptureResult::Frame) {
@@ -123,6 +125,14 @@ NextFrame HandSource::next_camera(Nanos deadline) {
       if (r != camera::CaptureResult::None) {
         // The poll lost the device (its buffers with it): report that, not a stale frame.
         frame = {};
+      } else if (!waited_for_fresh && monotonic_now() - frame.timestamp > 2 * period) {
+        // The loop took longer than all buffers last: the driver filled them long ago and
+        // dropped everything since, so even the newest is old. The buffers are queued again
+        // now, and the next frame is at most a period away.
+        waited_for_fresh = true;
+        dropped_ += frame.dropped;
+        ++skipped_;
+        continue;
       }
     }
     if (frame.data == nullptr) {
