@@ -11,7 +11,8 @@ namespace {
 constexpr ace::cmd::Command kCommands[] = {
     {"run", "run the teleoperation pipeline (simulated rig; --config, --demo)", ace::cmd::run},
     {"calib", "calibrate the exoskeleton (ace calib exo)", ace::cmd::calib},
-    {"hand", "track a hand through a video (ace hand --video PATH)", ace::cmd::hand},
+    {"hand", "track a hand on a camera, a video or images (ace hand --source SRC [--show])",
+     ace::cmd::hand},
     {"camera", "find cameras, show their modes, grab frames (ace camera --help)", ace::cmd::camera},
     {"eval", "target-reaching evaluation, ACE vs joint matching (ace eval reach)", ace::cmd::eval},
     {"robot", "robot models: import a URDF chain, show a model (ace robot --help)",
