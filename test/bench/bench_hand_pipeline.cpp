@@ -6,8 +6,14 @@
 //   video_fps           frames per second of tracker time over the whole video (decoding by
 //                       ffmpeg excluded; it runs in another process)
 //   tracking_frame_2t_ms, tracking_frame_lite_ms for information (first 120 frames).
-// ACE_BENCH_QUICK=1 uses the first 60 frames. Needs scripts/fetch-models and the shared video
-// (ACE_SHARED_DIR, default ../shared).
+//   video_frame_ms      median per-frame time over the first ACE_BENCH_JS_FRAMES (default 50)
+//                       frames in video mode, with "baseline" = the same median of the real
+//                       MediaPipe Hands JS solution (scripts/mediapipe-oracle --timing, headless
+//                       Chromium) and "ratio" = baseline / ours (> 1: ours is faster), the way
+//                       the other benches' peer ratios go. Needs /usr/bin/chromium (scripts/setup
+//                       --oracle); without it the row is skipped with a message.
+// ACE_BENCH_QUICK=1 uses the first 60 frames and skips the JS peer. Needs scripts/fetch-models
+// and the shared video (ACE_SHARED_DIR, default ../shared); run from the top of the checkout.
 
 #include <algorithm>
 #include <chrono>
@@ -19,6 +25,7 @@
 #include "pipeline/hand/hand_tracker.hpp"
 #include "pipeline/hand/video_frames.hpp"
 #include "test/bench/bench_json.hpp"
+#include "test/bench/mediapipe_js_baseline.hpp"
 
 namespace {
 
@@ -34,6 +41,7 @@ double now_ms() {
 }
 
 struct Run {
+  std::vector<double> frame_ms;  // every frame, in order
   std::vector<double> tracking_ms;
   std::vector<double> detection_ms;
   double total_ms = 0;
@@ -75,12 +83,40 @@ bool play(const std::string& video_path, ace::hand::ModelVariant variant, int th
     if (!tracker.process(video.frame(), index, result)) return false;
     const double ms = now_ms() - t0;
     run.total_ms += ms;
+    run.frame_ms.push_back(ms);
     (result.ran_detection ? run.detection_ms : run.tracking_ms).push_back(ms);
     run.with_hand += result.hand_present ? 1 : 0;
     ++run.frames;
     ++index;
   } while (index < max_frames && video.next());
   return true;
+}
+
+// The JS peer on the first frames of the video, against the same frames of `plain` (which
+// also started from a fresh detection after a warm-up on frame 0).
+void compare_with_mediapipe_js(const std::string& video, const Run& plain) {
+  const int frames = std::atoi(env_or("ACE_BENCH_JS_FRAMES", "50").c_str());
+  if (frames < 1 || frames > plain.frames) {
+    std::printf("(info) MediaPipe JS baseline skipped: ACE_BENCH_JS_FRAMES must be 1..%d\n",
+                plain.frames);
+    return;
+  }
+  std::printf("(info) MediaPipe JS baseline: timing the JS solution on %d frames in Chromium\n",
+              frames);
+  std::fflush(stdout);
+  const ace::bench::JsBaseline js = ace::bench::run_mediapipe_js(video, frames);
+  if (!js.ok) {
+    std::printf("(info) MediaPipe JS baseline skipped: %s\n", js.why_not.c_str());
+    return;
+  }
+  const std::vector<double> ours(plain.frame_ms.begin(), plain.frame_ms.begin() + frames);
+  const double ours_ms = ace::bench::median(ours);
+  const double js_ms = ace::bench::median(js.frame_ms);
+  std::printf(
+      "(info) MediaPipe JS: median %.1f ms, minimum %.1f ms, first frame (detection) "
+      "%.1f ms\n",
+      js_ms, *std::min_element(js.frame_ms.begin(), js.frame_ms.end()), js.frame_ms[0]);
+  ace::bench::emit("hand_pipeline", "video_frame_ms", ours_ms, "ms", js_ms, js_ms / ours_ms);
 }
 
 }  // namespace
@@ -132,6 +168,14 @@ int main() {
                      ace::bench::median(lite.tracking_ms), "ms");
     std::printf("(info) lite detection frame median %.2f ms\n",
                 ace::bench::median(lite.detection_ms));
+  }
+
+  // Last, so that our rows are written even if the peer takes minutes or fails. CI's quick
+  // smoke run has no Chromium.
+  if (quick) {
+    std::printf("(info) MediaPipe JS baseline skipped: quick mode (ACE_BENCH_QUICK=1)\n");
+  } else {
+    compare_with_mediapipe_js(video, plain);
   }
   return 0;
 }
