@@ -101,6 +101,10 @@ void compare_with_mediapipe_js(const std::string& video, const Run& plain) {
                 plain.frames);
     return;
   }
+  if (const std::string why = ace::bench::why_no_mediapipe_js(); !why.empty()) {
+    std::printf("(info) MediaPipe JS baseline skipped: %s\n", why.c_str());
+    return;
+  }
   std::printf("(info) MediaPipe JS baseline: timing the JS solution on %d frames in Chromium\n",
               frames);
   std::fflush(stdout);

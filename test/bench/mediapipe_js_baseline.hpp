@@ -85,21 +85,26 @@ inline bool read_times(const std::filesystem::path& path, int frames, std::vecto
 
 }  // namespace detail
 
+// Empty when the peer can run here, else why not (for the reader).
+inline std::string why_no_mediapipe_js() {
+  if (access(kChromium, X_OK) != 0) {
+    return std::string(kChromium) +
+           " is not installed (scripts/setup --oracle installs it; the peer runs the MediaPipe JS "
+           "solution in Chromium)";
+  }
+  if (access(kOracleScript, X_OK) != 0) {
+    return std::string(kOracleScript) +
+           " not found: run the benchmark from the top of the checkout";
+  }
+  return "";
+}
+
 // Times the JS solution (model_complexity 1, ACE's detector settings) on the first `frames`
 // frames of `video`. Needs the checkout as the working directory (the script's path).
 inline JsBaseline run_mediapipe_js(const std::string& video, int frames) {
   JsBaseline result;
-  if (access(kChromium, X_OK) != 0) {
-    result.why_not = std::string(kChromium) +
-                     " is not installed (scripts/setup --oracle installs it; the peer runs the "
-                     "MediaPipe JS solution in Chromium)";
-    return result;
-  }
-  if (access(kOracleScript, X_OK) != 0) {
-    result.why_not =
-        std::string(kOracleScript) + " not found: run the benchmark from the top of the checkout";
-    return result;
-  }
+  result.why_not = why_no_mediapipe_js();
+  if (!result.why_not.empty()) return result;
   std::string tmpl = (std::filesystem::temp_directory_path() / "ace_mediapipe_js_XXXXXX").string();
   const int fd = mkstemp(tmpl.data());
   if (fd < 0) {
