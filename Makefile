@@ -224,6 +224,10 @@ $(OUT)/obj/gen/%.o: $(GEN)/%.cc | $(GEN_HDRS)
 
 # Test sources see CppUTest's headers; nothing else does.
 $(OUT)/obj/test/%.o: CPPFLAGS += $(CPPUTEST_CFLAGS)
+$(OUT)/obj/testunity/%.o: $(OUT)/testunity/%.cpp | $(GEN_HDRS)
+	@mkdir -p $(dir $@)
+	@echo "  CXX   $(patsubst $(OUT)/testunity/%/,%,$(dir $<)) (unity $(notdir $<))"
+	$(Q)$(CXX) $(CPPFLAGS) $(CPPUTEST_CFLAGS) $(CXXFLAGS) $(UNITY_CXXFLAGS) -c $< -o $@
 # Benchmarks compare against peers (boost::lockfree) whose headers are host-only.
 $(OUT)/obj/test/bench/%.o: CPPFLAGS += -DACE_BENCH $(BENCH_CPPFLAGS)
 
@@ -237,8 +241,18 @@ $(ACE_BIN): $(call obj,$(MAIN_SRC)) $(ALLOC_OBJ) $(LIBACE)
 	@echo "  LINK  $@"
 	$(Q)$(CXX) $(LDFLAGS) -o $@ $^ $(LDLIBS)
 
+# Test suites build as unity units too, up to TEST_UNITY_MAX files of one suite each.
+TEST_UNITY_MAX ?= 8
+ifeq ($(UNITY),1)
+  suite_objs = $(patsubst $(OUT)/testunity/%.cpp,$(OUT)/obj/testunity/%.o,$(shell \
+    scripts/unity-groups --tests $(OUT)/testunity $(TEST_UNITY_MAX) \
+    $(sort $(wildcard test/$(1)/*.cpp))))
+else
+  suite_objs = $(call obj,$(wildcard test/$(1)/*.cpp))
+endif
+
 define suite_rule
-$(OUT)/test/$(1): $(call obj,$(wildcard test/$(1)/*.cpp)) $(TEST_COMMON_OBJS) $(ALLOC_OBJ) $(LIBACE)
+$(OUT)/test/$(1): $(call suite_objs,$(1)) $(TEST_COMMON_OBJS) $(ALLOC_OBJ) $(LIBACE)
 	@mkdir -p $$(dir $$@)
 	@echo "  LINK  $$@"
 	$(Q)$(CXX) $(LDFLAGS) -o $$@ $$^ $(CPPUTEST_LIBS) $(TEST_LDLIBS_$(1)) $(LDLIBS)
@@ -284,7 +298,7 @@ format-check:
 	$(Q)clang-format --dry-run --Werror $(FORMAT_FILES) && echo "format: clean"
 
 clean:
-	rm -rf build/obj build/libunity build/lib build/bin build/test build/asan build/tsan build/aarch64
+	rm -rf build/obj build/libunity build/testunity build/lib build/bin build/test build/asan build/tsan build/aarch64
 
 help:
 	@sed -n '1,14p' Makefile

@@ -241,12 +241,16 @@ Status ExoBus::configure(const ExoBusConfig& config) {
                                                : wire_.bound_ns + 2 * latency_ns + 2'000'000;
   };
 
+  // The first reads may take the configure-time reply bound: a servo that answers late once at
+  // start (a loaded host, a USB adapter still settling) is no reason to refuse the bus; the
+  // cycle bound applies from the first step on.
+  const std::int64_t probe_timeout = std::max<std::int64_t>(timeout_ns_, kConfigureReplyTimeoutNs);
   Collected first{};
   bool have = false;
   if (config.prefer_fast_sync) {
     plan(true);
     for (int attempt = 0; attempt < kConfigureAttempts && !have; ++attempt) {
-      first = exchange(true, serial::monotonic_ns() + timeout_ns_);
+      first = exchange(true, serial::monotonic_ns() + probe_timeout);
       have = first.count == kExoJoints && first.error == DeviceError::kNone;
     }
     if (!have) {
@@ -259,7 +263,7 @@ Status ExoBus::configure(const ExoBusConfig& config) {
   if (!have) {
     plan(false);
     for (int attempt = 0; attempt < kConfigureAttempts && !have; ++attempt) {
-      first = exchange(false, serial::monotonic_ns() + timeout_ns_);
+      first = exchange(false, serial::monotonic_ns() + probe_timeout);
       have = first.count == kExoJoints && first.error == DeviceError::kNone;
     }
   }

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "pipeline/app/pipeline.hpp"
+#include "test/app/run_child.hpp"
 
 #include <CppUTest/TestHarness.h>
 // After TestHarness.h, which it needs.
@@ -18,9 +19,7 @@ using namespace ace;
 
 namespace {
 
-void sleep_ms(int ms) {
-  std::this_thread::sleep_for(std::chrono::milliseconds(ms));
-}
+using ace::app_test::sleep_ms;
 
 // Largest joint step between consecutive commands received in the last `n`, relative to the
 // most a joint may move in one command period.

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "test/app/run_child.hpp"
+#include "test/common/rgb_checks.hpp"
 #include "test/recorder/temp_dir.hpp"
 
 #ifdef ACE_HAVE_MUJOCO
@@ -102,25 +103,6 @@ Image read_png(const std::string& path) {
   return im;
 }
 
-// Pixels unlike the top-left one (the sky) by more than a little: the arm and the floor.
-double foreground_fraction(const Image& im) {
-  std::size_t n = 0;
-  for (std::size_t p = 0; p < im.rgb.size(); p += 3) {
-    const int d = std::abs(im.rgb[p] - im.rgb[0]) + std::abs(im.rgb[p + 1] - im.rgb[1]) +
-                  std::abs(im.rgb[p + 2] - im.rgb[2]);
-    if (d > 30) ++n;
-  }
-  return static_cast<double>(n) / static_cast<double>(im.rgb.size() / 3);
-}
-
-std::size_t differing_pixels(const Image& a, const Image& b) {
-  std::size_t n = 0;
-  for (std::size_t p = 0; p + 2 < a.rgb.size() && p + 2 < b.rgb.size(); p += 3) {
-    if (a.rgb[p] != b.rgb[p] || a.rgb[p + 1] != b.rgb[p + 1] || a.rgb[p + 2] != b.rgb[p + 2]) ++n;
-  }
-  return n;
-}
-
 // The simulated rig on the simulated robot, mapping without the long hold so the arms move
 // within the run.
 std::string sim_config(ace::recorder::test::TempDir& dir) {
@@ -141,9 +123,9 @@ TEST(RunRender, FramesOfTheMovingArmsAndTheLoopsStayAllocationFree) {
       child.start({"--config", sim_config(dir), "--duration", "2.5", "--no-gesture", "--quiet",
                    "--render", frames, "--render-fps", "5", "--render-size", "160x120"},
                   false));
-  const int rc = child.wait_exit(30);
+  const int rc = child.wait_exit(120);  // llvmpipe under a sanitizer renders slowly
   const std::string& out = child.output();
-  if (rc != 0) FAIL(out.c_str());
+  if (rc != 0) FAIL(("exit " + std::to_string(rc) + ": " + out).c_str());
   CHECK_TRUE(out.find("backend sim") != std::string::npos);
   CHECK_EQUAL(0, number_after(out, "heap allocations inside the loops after start: "));
   const long written = number_after(out, "render: ");
@@ -166,10 +148,10 @@ TEST(RunRender, FramesOfTheMovingArmsAndTheLoopsStayAllocationFree) {
   CHECK_EQUAL(120, first.height);
   CHECK_EQUAL(160u * 120u * 3u, first.rgb.size());
   CHECK_EQUAL(first.rgb.size(), last.rgb.size());
-  const double fg = foreground_fraction(first);
+  const double fg = ace::test_image::foreground_fraction(first.rgb);
   CHECK_TEXT(fg > 0.02 && fg < 0.98, std::to_string(fg).c_str());
   // The operator's motion moved the arms between the first and the last frame.
-  const std::size_t moved = differing_pixels(first, last);
+  const std::size_t moved = ace::test_image::differing_pixels(first.rgb, last.rgb);
   CHECK_TEXT(moved > 100, std::to_string(moved).c_str());
 
   // The frame list names every frame once (and the last again, as the concat demuxer needs).

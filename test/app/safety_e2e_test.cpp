@@ -14,6 +14,7 @@
 
 #include "pipeline/app/pipeline.hpp"
 #include "pipeline/app/record_bridge.hpp"
+#include "test/app/run_child.hpp"
 
 #include <CppUTest/TestHarness.h>
 // After TestHarness.h, which it needs.
@@ -23,9 +24,7 @@ using namespace ace;
 
 namespace {
 
-void sleep_ms(int ms) {
-  std::this_thread::sleep_for(std::chrono::milliseconds(ms));
-}
+using ace::app_test::sleep_ms;
 
 // The simulated rig on the kinematic arm, every command sent (1 kHz), short hold and ramp.
 app::RunConfig fast_rig(app::BackendKind backend = app::BackendKind::sim) {

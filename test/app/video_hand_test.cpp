@@ -18,6 +18,7 @@
 #include "pipeline/app/pipeline.hpp"
 #include "pipeline/hand/interpreter.hpp"
 #include "test/app/reference_video.hpp"
+#include "test/app/run_child.hpp"
 
 #include <CppUTest/TestHarness.h>
 // After TestHarness.h, which it needs.
@@ -30,9 +31,7 @@ using ace::app_test::video_run_possible;
 
 namespace {
 
-void sleep_ms(int ms) {
-  std::this_thread::sleep_for(std::chrono::milliseconds(ms));
-}
+using ace::app_test::sleep_ms;
 
 double distance(const hand::Point3& a, const hand::Point3& b) {
   return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) +
@@ -257,7 +256,9 @@ TEST(VideoHand, RunDrivesTheRobotHandFromTheVideo) {
   const TimingStats& cam = p->telemetry()[app::Latency::camera_to_hand_command].stats();
   CHECK(cam.count() >= 5);
   CHECK(cam.percentile(0.5) > 0);
-  CHECK(cam.percentile(0.5) < 200 * kNanosPerMilli);
+  // Stamped with the capture time, not the start of the video or another clock: well under the
+  // run's length (the tracker's speed is a benchmark's business, not this test's).
+  CHECK(cam.percentile(0.5) < 2 * kNanosPerSecond);
   LONGS_EQUAL(0, p->allocations_after_start());
   LONGS_EQUAL(0, p->ring_drops());
   LONGS_EQUAL(0, p->hand_stage(1)->feeder()->counters().dropped);

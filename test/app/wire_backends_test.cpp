@@ -16,6 +16,7 @@
 #include "hal/unitree/sims.hpp"
 #include "hal/xarm/mock_server.hpp"
 #include "pipeline/app/pipeline.hpp"
+#include "test/app/run_child.hpp"
 
 #include <CppUTest/TestHarness.h>
 // After TestHarness.h, which it needs.
@@ -25,9 +26,7 @@ using namespace ace;
 
 namespace {
 
-void sleep_ms(int ms) {
-  std::this_thread::sleep_for(std::chrono::milliseconds(ms));
-}
+using ace::app_test::sleep_ms;
 
 app::RunConfig load(const std::string& text) {
   app::RunConfig c = app::default_run_config();

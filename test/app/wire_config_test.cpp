@@ -12,7 +12,7 @@ using namespace ace;
 
 namespace {
 
-std::string error_of(const std::string& text) {
+std::string wire_config_error(const std::string& text) {
   app::RunConfig c = app::default_run_config();
   const Status s = app::parse_run_config(text, "hw.yaml", c);
   CHECK_FALSE(s.is_ok());
@@ -63,7 +63,7 @@ TEST(WireConfig, HardwareFilesSelectTheirWireBackends) {
 }
 
 TEST(WireConfig, BackendChoiceListsEveryBackend) {
-  const std::string m = error_of("robot: {backend: can}\n");
+  const std::string m = wire_config_error("robot: {backend: can}\n");
   STRCMP_CONTAINS("hw.yaml:1: key 'robot.backend': 'can' is not accepted", m.c_str());
   STRCMP_CONTAINS("xarm_mock, xarm, sim, h1_can, b1z1_udp", m.c_str());
 }
@@ -71,7 +71,7 @@ TEST(WireConfig, BackendChoiceListsEveryBackend) {
 TEST(WireConfig, H1KeysAreChecked) {
   app::RunConfig c = app::default_run_config();
   const std::string one_arm = std::string(kH1) + "  right: {enabled: false}\n";
-  STRCMP_CONTAINS("mapping.right drives robot.right", error_of(one_arm).c_str());
+  STRCMP_CONTAINS("mapping.right drives robot.right", wire_config_error(one_arm).c_str());
   const std::string both =
       "mapping: {preset: h1_inspire, right: {enabled: false}}\n"
       "robot:\n"
@@ -84,35 +84,36 @@ TEST(WireConfig, H1KeysAreChecked) {
   STRCMP_EQUAL("vcan0", c.arm[0].h1.interface.c_str());
 
   STRCMP_CONTAINS("key 'robot.left.can.motor_ids': required with robot.backend h1_can",
-                  error_of("mapping: {right: {enabled: false}}\n"
-                           "robot:\n  backend: h1_can\n  right: {enabled: false}\n"
-                           "  left: {model: robots/h1/left_arm.yaml}\n")
+                  wire_config_error("mapping: {right: {enabled: false}}\n"
+                                    "robot:\n  backend: h1_can\n  right: {enabled: false}\n"
+                                    "  left: {model: robots/h1/left_arm.yaml}\n")
                       .c_str());
   STRCMP_CONTAINS("hw.yaml:2: key 'robot.left.can.signs': each sign must be 1 or -1",
-                  error_of("robot:\n  left: {can: {signs: [1, 0.5]}}\n").c_str());
+                  wire_config_error("robot:\n  left: {can: {signs: [1, 0.5]}}\n").c_str());
   STRCMP_CONTAINS("key 'robot.left.can.motor_ids': must be a list of 1 to 8 whole numbers",
-                  error_of("robot:\n  left: {can: {motor_ids: [1.5]}}\n").c_str());
+                  wire_config_error("robot:\n  left: {can: {motor_ids: [1.5]}}\n").c_str());
   STRCMP_CONTAINS(
       "key 'robot.left.hand.framing': 'rs232' is not accepted (accepted: protocol_a, "
       "modbus_rtu)",
-      error_of("robot:\n  left: {hand: {framing: rs232}}\n").c_str());
-  STRCMP_CONTAINS("key 'robot.left.hand.device': required with end_effector inspire_hand",
-                  error_of("mapping: {right: {enabled: false}}\n"
-                           "robot:\n  backend: h1_can\n  right: {enabled: false}\n"
-                           "  left: {model: robots/h1/left_arm.yaml, end_effector: inspire_hand,\n"
-                           "         can: {motor_ids: [1, 2, 3, 4]}}\n")
-                      .c_str());
+      wire_config_error("robot:\n  left: {hand: {framing: rs232}}\n").c_str());
+  STRCMP_CONTAINS(
+      "key 'robot.left.hand.device': required with end_effector inspire_hand",
+      wire_config_error("mapping: {right: {enabled: false}}\n"
+                        "robot:\n  backend: h1_can\n  right: {enabled: false}\n"
+                        "  left: {model: robots/h1/left_arm.yaml, end_effector: inspire_hand,\n"
+                        "         can: {motor_ids: [1, 2, 3, 4]}}\n")
+          .c_str());
 }
 
 TEST(WireConfig, B1Z1KeysAreChecked) {
   STRCMP_CONTAINS("key 'robot.backend': b1z1_udp drives one Z1 arm",
-                  error_of("robot:\n  backend: b1z1_udp\n").c_str());
+                  wire_config_error("robot:\n  backend: b1z1_udp\n").c_str());
   STRCMP_CONTAINS("hw.yaml:2: key 'robot.b1z1.b1_address'",
-                  error_of("robot:\n  b1z1: {b1_address: b1.local}\n").c_str());
+                  wire_config_error("robot:\n  b1z1: {b1_address: b1.local}\n").c_str());
   STRCMP_CONTAINS("key 'robot.b1z1.z1_port': must be in [1, 65535]",
-                  error_of("robot:\n  b1z1: {z1_port: 0}\n").c_str());
+                  wire_config_error("robot:\n  b1z1: {z1_port: 0}\n").c_str());
   STRCMP_CONTAINS("key 'robot.b1z1.gripper_open': must differ from gripper_closed",
-                  error_of("robot:\n  b1z1: {gripper_open: 0}\n").c_str());
+                  wire_config_error("robot:\n  b1z1: {gripper_open: 0}\n").c_str());
   STRCMP_CONTAINS("key 'robot.b1z1.speed': unknown key",
-                  error_of("robot:\n  b1z1: {speed: 1}\n").c_str());
+                  wire_config_error("robot:\n  b1z1: {speed: 1}\n").c_str());
 }

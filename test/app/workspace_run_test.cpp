@@ -57,7 +57,7 @@ std::string config_with(const std::string& path) {
          "    position_max: [9, 9, 9]\n";
 }
 
-std::string error_of(const std::string& text) {
+std::string workspace_config_error(const std::string& text) {
   app::RunConfig c = app::default_run_config();
   const Status s = app::parse_run_config(text, "ws.yaml", c);
   CHECK_FALSE(s.is_ok());
@@ -122,7 +122,7 @@ TEST(WorkspaceRun, TheCalibrationFileAnchorsEquationOneAsAlgorithmOneSays) {
 TEST(WorkspaceRun, MissingFileNamesTheKeyTheFileAndTheCommandThatMakesIt) {
   const std::string path = temp_path("missing");
   remove_all(path);
-  const std::string m = error_of(config_with(path));
+  const std::string m = workspace_config_error(config_with(path));
   STRCMP_CONTAINS("ws.yaml:6: key 'mapping.right.workspace_calibration'", m.c_str());
   STRCMP_CONTAINS(path.c_str(), m.c_str());
   STRCMP_CONTAINS("cannot read", m.c_str());
@@ -135,14 +135,14 @@ TEST(WorkspaceRun, CorruptOrWrongArmFileIsRefused) {
     std::ofstream f(corrupt);
     f << "format: ace-rt/workspace-calibration/1\narm: right\nposition_min: [0.1, oops]\n";
   }
-  const std::string m = error_of(config_with(corrupt));
+  const std::string m = workspace_config_error(config_with(corrupt));
   STRCMP_CONTAINS("key 'mapping.right.workspace_calibration'", m.c_str());
   STRCMP_CONTAINS(corrupt.c_str(), m.c_str());
   STRCMP_CONTAINS("ace calib workspace --arm right", m.c_str());
   remove_all(corrupt);
 
   const std::string left = write_calibration("left", "left");
-  const std::string w = error_of(config_with(left));
+  const std::string w = workspace_config_error(config_with(left));
   STRCMP_CONTAINS("recorded for the left exoskeleton arm, not the right", w.c_str());
   remove_all(left);
 }

@@ -91,6 +91,9 @@ int main() {
   const double seconds = std::getenv("ACE_BENCH_QUICK") != nullptr ? 2.0 : 10.0;
   report("", run_loop(seconds, false, 0, kControlSpin));
   report("sleep_only_", run_loop(seconds, false, 0, 0));
+  // A core given to the loop (`loops.spin_us` = the period, as with isolcpus on a board): no
+  // sleep at all, so the figure is the scheduler's and the machine's noise alone.
+  report("dedicated_", run_loop(seconds, false, 0, ace::kNanosPerMilli));
   report("loaded_", run_loop(seconds, true, 0, kControlSpin));
   report("sleep_only_loaded_", run_loop(seconds, true, 0, 0));
   const Result fifo = run_loop(seconds, true, 80, kControlSpin);

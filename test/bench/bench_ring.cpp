@@ -109,12 +109,16 @@ int main() {
   const std::uint64_t trips = quick ? 100'000 : 1'000'000;
   const int rounds = quick ? 3 : 7;
   std::vector<double> ace_tp, boost_tp, ace_rtt, boost_rtt;
-  // Alternate the two implementations so that machine noise hits both alike.
+  // Alternate the two implementations so that machine noise hits both alike, and swap which
+  // goes first every round: the second of a pair runs on warm caches and settled clocks.
   for (int r = 0; r < rounds; ++r) {
-    ace_tp.push_back(throughput_items_per_s<AceQueue>(items));
+    const bool ace_first = r % 2 == 0;
+    if (ace_first) ace_tp.push_back(throughput_items_per_s<AceQueue>(items));
     boost_tp.push_back(throughput_items_per_s<BoostQueue>(items));
-    ace_rtt.push_back(round_trip_ns<AceQueue>(trips));
+    if (!ace_first) ace_tp.push_back(throughput_items_per_s<AceQueue>(items));
+    if (ace_first) ace_rtt.push_back(round_trip_ns<AceQueue>(trips));
     boost_rtt.push_back(round_trip_ns<BoostQueue>(trips));
+    if (!ace_first) ace_rtt.push_back(round_trip_ns<AceQueue>(trips));
   }
   const double tp = ace::bench::median(ace_tp), tp_b = ace::bench::median(boost_tp);
   const double rtt = ace::bench::median(ace_rtt), rtt_b = ace::bench::median(boost_rtt);

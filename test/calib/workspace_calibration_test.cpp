@@ -29,14 +29,14 @@ using namespace ace::calib;
 
 namespace {
 
-constexpr double kTick = 2 * std::numbers::pi / 4096;
+constexpr double kWorkspaceTick = 2 * std::numbers::pi / 4096;
 
 std::string source_path(const std::string& relative) {
   const char* root = std::getenv("ACE_SOURCE_ROOT");
   return (root != nullptr ? std::string(root) + "/" : std::string()) + relative;
 }
 
-[[maybe_unused]] const bool kYamlWarmedUp = [] {
+[[maybe_unused]] const bool kWorkspaceYamlWarmedUp = [] {
   WorkspaceCalibration c;
   c.arm = "left";
   (void)parse_workspace_calibration(format_workspace_calibration(c), "warm-up", c);
@@ -60,7 +60,7 @@ dxl::AngleSource stepping_poses() {
   for (int k = 0; k < 4; ++k) {
     for (double t : {k * kHold, (k + 1) * kHold}) {
       std::vector<double> row = {k == 3 && t > 3 * kHold ? 100.0 : t};
-      for (int j = 0; j < 6; ++j) row.push_back(kPoseTicks[k][j] * kTick);
+      for (int j = 0; j < 6; ++j) row.push_back(kPoseTicks[k][j] * kWorkspaceTick);
       rows.push_back(row);
     }
   }
@@ -76,7 +76,7 @@ void expected_extents(Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
   kinematics::Data<8> data;
   for (int k = 0; k < 4; ++k) {
     Eigen::Matrix<double, 6, 1> q;
-    for (int j = 0; j < 6; ++j) q[j] = kPoseTicks[k][j] * kTick;
+    for (int j = 0; j < 6; ++j) q[j] = kPoseTicks[k][j] * kWorkspaceTick;
     CHECK_TRUE(kinematics::forward_kinematics(model, data, q));
     lo = k == 0 ? data.tip_position : lo.cwiseMin(data.tip_position);
     hi = k == 0 ? data.tip_position : hi.cwiseMax(data.tip_position);

@@ -19,7 +19,7 @@ namespace t = ace::camera::test;
 
 namespace {
 
-bool contains(const std::string& text, const char* part) {
+bool text_mentions(const std::string& text, const char* part) {
   return text.find(part) != std::string::npos;
 }
 
@@ -35,7 +35,7 @@ bool opencv_or_skip(const char* test) {
   cfg.device = "anything.mp4";
   const ace::Status s = src.configure(cfg);
   CHECK_FALSE(s.is_ok());
-  CHECK_TRUE(contains(s.message(), "not built in"));
+  CHECK_TRUE(text_mentions(s.message(), "not built in"));
   t::skip_because(test, "this build has no OpenCV (the file source is a stub)");
   return false;
 }
@@ -104,7 +104,7 @@ TEST(FileSourceVideo, ResizesToTheRequestedSizeAndRestartsOnStart) {
   cfg.width = 320;
   cfg.height = 180;
   CHECK_TRUE(src.configure(cfg).is_ok());
-  CHECK_TRUE(contains(src.negotiated().adjustments, "1280x720 to 320x180"));
+  CHECK_TRUE(text_mentions(src.negotiated().adjustments, "1280x720 to 320x180"));
   Frame f;
   CHECK_TRUE(src.poll(f) == CaptureResult::NotStreaming);
   CHECK_TRUE(src.start().is_ok());
@@ -207,14 +207,14 @@ TEST(FileSourceFolder, ErrorMessages) {
   FileSource src;
   ace::Status s = src.configure(fast(dir + "/missing.mp4"));
   CHECK_FALSE(s.is_ok());
-  CHECK_TRUE(contains(s.message(), "no such file or folder"));
+  CHECK_TRUE(text_mentions(s.message(), "no such file or folder"));
   const std::string empty = dir + "/empty";
   std::filesystem::create_directory(empty);
   s = src.configure(fast(empty));
   CHECK_FALSE(s.is_ok());
-  CHECK_TRUE(contains(s.message(), "holds no images"));
+  CHECK_TRUE(text_mentions(s.message(), "holds no images"));
   s = src.configure(fast(dir + "/notes.txt"));
   CHECK_FALSE(s.is_ok());
-  CHECK_TRUE(contains(s.message(), "cannot open it as a video"));
+  CHECK_TRUE(text_mentions(s.message(), "cannot open it as a video"));
   CHECK_FALSE(src.start().is_ok());
 }

@@ -13,7 +13,7 @@ using namespace ace::camera;
 
 namespace {
 
-bool contains(const std::string& text, const char* part) {
+bool error_mentions(const std::string& text, const char* part) {
   return text.find(part) != std::string::npos;
 }
 
@@ -33,35 +33,35 @@ TEST_GROUP(V4l2Errors){};
 
 TEST(V4l2Errors, MissingDeviceNamesItAndSaysSo) {
   const std::string m = configure_error("/dev/video-does-not-exist");
-  CHECK_TRUE(contains(m, "/dev/video-does-not-exist"));
-  CHECK_TRUE(contains(m, "cannot open"));
-  CHECK_TRUE(contains(m, "No such file or directory"));
+  CHECK_TRUE(error_mentions(m, "/dev/video-does-not-exist"));
+  CHECK_TRUE(error_mentions(m, "cannot open"));
+  CHECK_TRUE(error_mentions(m, "No such file or directory"));
 }
 
 TEST(V4l2Errors, DevNullIsNotAV4l2Device) {
   const std::string m = configure_error("/dev/null");
-  CHECK_TRUE(contains(m, "/dev/null"));
-  CHECK_TRUE(contains(m, "not a V4L2 device"));
-  CHECK_TRUE(contains(m, "VIDIOC_QUERYCAP"));
+  CHECK_TRUE(error_mentions(m, "/dev/null"));
+  CHECK_TRUE(error_mentions(m, "not a V4L2 device"));
+  CHECK_TRUE(error_mentions(m, "VIDIOC_QUERYCAP"));
 }
 
 TEST(V4l2Errors, RegularFileIsNotAV4l2Device) {
   const std::string m = configure_error("Makefile");
-  CHECK_TRUE(contains(m, "not a V4L2 device"));
+  CHECK_TRUE(error_mentions(m, "not a V4L2 device"));
 }
 
 TEST(V4l2Errors, OutputOnlyCapabilitiesAreNotACaptureDevice) {
   const ace::Status s =
       check_capabilities("/dev/video1", V4L2_CAP_VIDEO_OUTPUT | V4L2_CAP_STREAMING);
   CHECK_FALSE(s.is_ok());
-  CHECK_TRUE(contains(s.message(), "/dev/video1 is not a video capture device"));
+  CHECK_TRUE(error_mentions(s.message(), "/dev/video1 is not a video capture device"));
 }
 
 TEST(V4l2Errors, CaptureWithoutStreamingIsRefused) {
   const ace::Status s =
       check_capabilities("/dev/video0", V4L2_CAP_VIDEO_CAPTURE | V4L2_CAP_READWRITE);
   CHECK_FALSE(s.is_ok());
-  CHECK_TRUE(contains(s.message(), "V4L2_CAP_STREAMING"));
+  CHECK_TRUE(error_mentions(s.message(), "V4L2_CAP_STREAMING"));
 }
 
 TEST(V4l2Errors, CaptureWithStreamingPasses) {
@@ -76,12 +76,12 @@ TEST(V4l2Errors, BadRequestsAreRefusedBeforeOpening) {
   cfg.format = PixelFormat::Rgb24;
   ace::Status s = cam.configure(cfg);
   CHECK_FALSE(s.is_ok());
-  CHECK_TRUE(contains(s.message(), "request YUYV or MJPEG"));
+  CHECK_TRUE(error_mentions(s.message(), "request YUYV or MJPEG"));
   cfg.format = PixelFormat::Yuyv;
   cfg.buffer_count = 1;
   s = cam.configure(cfg);
   CHECK_FALSE(s.is_ok());
-  CHECK_TRUE(contains(s.message(), "buffer_count"));
+  CHECK_TRUE(error_mentions(s.message(), "buffer_count"));
 }
 
 TEST(V4l2Errors, UnconfiguredCameraDoesNotStream) {

@@ -18,14 +18,14 @@ using namespace ace::dxl;
 
 namespace {
 
-constexpr double kTick = 2 * std::numbers::pi / 4096;
+constexpr double kBusTick = 2 * std::numbers::pi / 4096;
 
 // Joint j at 0.1 (j + 1) rad.
-void fixed_pose(double, std::span<double> q) {
+void bus_fixed_pose(double, std::span<double> q) {
   for (std::size_t j = 0; j < q.size(); ++j) q[j] = 0.1 * static_cast<double>(j + 1);
 }
 
-bool contains(const std::string& s, const char* part) {
+bool text_mentions(const std::string& s, const char* part) {
   return s.find(part) != std::string::npos;
 }
 
@@ -50,7 +50,7 @@ TEST_GROUP(ExoBus) {
   }
 
   void start_emulator(EmulatorOptions o = {}) {
-    if (!o.motion) o.motion = fixed_pose;
+    if (!o.motion) o.motion = bus_fixed_pose;
     ace::Status s = emu.start(o);
     CHECK_TEXT(s.is_ok(), s.message().c_str());
     point_link();
@@ -78,7 +78,7 @@ TEST(ExoBus, ReadsSixJointsWithFastSync) {
   CHECK_TRUE(r.fresh);
   CHECK_TRUE(r.fault == ExoFault::kNone);
   for (std::size_t j = 0; j < kExoJoints; ++j) {
-    DOUBLES_EQUAL(0.1 * static_cast<double>(j + 1), bus.last_good().q_rad[j], kTick / 2 + 1e-12);
+    DOUBLES_EQUAL(0.1 * static_cast<double>(j + 1), bus.last_good().q_rad[j], kBusTick / 2 + 1e-12);
   }
   CHECK_EQUAL(65, bus.last_good().ticks[0]);  // round(0.1 x 4096 / 2pi)
   STRCMP_EQUAL(link.c_str(), bus.port().requested_path().c_str());
@@ -92,10 +92,10 @@ TEST(ExoBus, FallsBackToSyncReadWithoutFastSync) {
   configure_ok();
   CHECK_FALSE(bus.using_fast_sync());
   bool warned = false;
-  for (const auto& w : bus.warnings()) warned |= contains(w, "SYNC READ");
+  for (const auto& w : bus.warnings()) warned |= text_mentions(w, "SYNC READ");
   CHECK_TRUE(warned);
   CHECK_TRUE(bus.cycle().fresh);
-  DOUBLES_EQUAL(0.6, bus.last_good().q_rad[5], kTick);
+  DOUBLES_EQUAL(0.6, bus.last_good().q_rad[5], kBusTick);
 }
 
 TEST(ExoBus, WireBoundMatchesHandCalculation) {
@@ -112,10 +112,10 @@ TEST(ExoBus, SignAndOffsetPerJoint) {
   configure_ok();
   CHECK_TRUE(bus.cycle().fresh);
   // Joint 2 reads 130 ticks: -130 x 2pi/4096 + 1.0.
-  DOUBLES_EQUAL(-130 * kTick + 1.0, bus.last_good().q_rad[1], 1e-12);
+  DOUBLES_EQUAL(-130 * kBusTick + 1.0, bus.last_good().q_rad[1], 1e-12);
   bus.set_joint_calibration(2, JointCalibration{1, -0.3});
   CHECK_TRUE(bus.cycle().fresh);
-  DOUBLES_EQUAL(196 * kTick - 0.3, bus.last_good().q_rad[2], 1e-12);
+  DOUBLES_EQUAL(196 * kBusTick - 0.3, bus.last_good().q_rad[2], 1e-12);
 }
 
 TEST(ExoBus, PowerUpTurnNearestCalibratedPose) {
@@ -126,7 +126,7 @@ TEST(ExoBus, PowerUpTurnNearestCalibratedPose) {
   configure_ok();
   CHECK_TRUE(bus.cycle().fresh);
   for (std::size_t j = 0; j < kExoJoints; ++j) {
-    DOUBLES_EQUAL(0.1 * static_cast<double>(j + 1), bus.last_good().q_rad[j], kTick);
+    DOUBLES_EQUAL(0.1 * static_cast<double>(j + 1), bus.last_good().q_rad[j], kBusTick);
   }
   CHECK_EQUAL(65 + 4096, bus.last_good().ticks[0]);  // raw ticks stay raw
 }
@@ -136,23 +136,24 @@ TEST(ExoBus, WithoutPoseTheServosTurnIsKept) {
   o.zero_ticks = {4096, 0, 0, 0, 0, 0};
   start_emulator(o);
   configure_ok();
-  DOUBLES_EQUAL(0.1 + 2 * std::numbers::pi, bus.last_good().q_rad[0], kTick);
+  DOUBLES_EQUAL(0.1 + 2 * std::numbers::pi, bus.last_good().q_rad[0], kBusTick);
 }
 
 TEST(ExoBus, ConfigureNamesAMissingServo) {
   start_emulator();
   emu.set_servo_present(4, false);
   const std::string m = configure_error();
-  CHECK_TEXT(contains(m, "joint 4 (servo ID 4) does not answer PING at 1000000 bps"), m.c_str());
-  CHECK_TEXT(contains(m, link.c_str()), m.c_str());
+  CHECK_TEXT(text_mentions(m, "joint 4 (servo ID 4) does not answer PING at 1000000 bps"),
+             m.c_str());
+  CHECK_TEXT(text_mentions(m, link.c_str()), m.c_str());
 }
 
 TEST(ExoBus, ConfigureNamesAServoAtAnotherBaud) {
   start_emulator();
   emu.poke(2, xl330::kBaudRate, 1);
   const std::string m = configure_error();
-  CHECK_TEXT(contains(m, "servo ID 2"), m.c_str());
-  CHECK_TEXT(contains(m, "57600"), m.c_str());
+  CHECK_TEXT(text_mentions(m, "servo ID 2"), m.c_str());
+  CHECK_TEXT(text_mentions(m, "57600"), m.c_str());
 }
 
 TEST(ExoBus, ConfigureRejectsWrongModel) {
@@ -160,22 +161,22 @@ TEST(ExoBus, ConfigureRejectsWrongModel) {
   emu.poke(3, 0, 0x06);  // 1030 = 0x0406, an XM430
   emu.poke(3, 1, 0x04);
   const std::string m = configure_error();
-  CHECK_TEXT(contains(m, "servo ID 3) is model 1030, expected 1200"), m.c_str());
+  CHECK_TEXT(text_mentions(m, "servo ID 3) is model 1030, expected 1200"), m.c_str());
 }
 
 TEST(ExoBus, ConfigureRejectsOldFirmware) {
   start_emulator();
   config.min_firmware_version = 60;
   const std::string m = configure_error();
-  CHECK_TEXT(contains(m, "firmware v52, need v60"), m.c_str());
+  CHECK_TEXT(text_mentions(m, "firmware v52, need v60"), m.c_str());
 }
 
 TEST(ExoBus, ConfigureRejectsWrongOperatingMode) {
   start_emulator();
   emu.poke(6, xl330::kOperatingMode, 1);
   const std::string m = configure_error();
-  CHECK_TEXT(contains(m, "servo ID 6) is in Operating Mode 1 (velocity)"), m.c_str());
-  CHECK_TEXT(contains(m, "address 11"), m.c_str());
+  CHECK_TEXT(text_mentions(m, "servo ID 6) is in Operating Mode 1 (velocity)"), m.c_str());
+  CHECK_TEXT(text_mentions(m, "address 11"), m.c_str());
 }
 
 TEST(ExoBus, ConfigureWarnsAboutReturnDelay) {
@@ -185,7 +186,7 @@ TEST(ExoBus, ConfigureWarnsAboutReturnDelay) {
   configure_ok();
   bool warned = false;
   for (const auto& w : bus.warnings()) {
-    warned |= contains(w, "Return Delay Time 250 (500 us") && contains(w, "address 9");
+    warned |= text_mentions(w, "Return Delay Time 250 (500 us") && text_mentions(w, "address 9");
   }
   CHECK_TRUE(warned);
 }
@@ -195,14 +196,14 @@ TEST(ExoBus, ConfigureWarnsAboutTorqueOn) {
   emu.poke(5, xl330::kTorqueEnable, 1);
   configure_ok();
   bool warned = false;
-  for (const auto& w : bus.warnings()) warned |= contains(w, "servo ID 5) has torque on");
+  for (const auto& w : bus.warnings()) warned |= text_mentions(w, "servo ID 5) has torque on");
   CHECK_TRUE(warned);
 }
 
 TEST(ExoBus, ConfigureReportsAMissingAdapter) {
   config.port = dir.path + "/usb-FTDI-none";
   const std::string m = configure_error();
-  CHECK_TEXT(contains(m, "no such device"), m.c_str());
+  CHECK_TEXT(text_mentions(m, "no such device"), m.c_str());
 }
 
 TEST(ExoBus, FaultTimeoutKeepsLastGoodSample) {
@@ -308,7 +309,7 @@ TEST(ExoBus, FaultPortLostThenReconnects) {
   CHECK_TRUE(r.fresh);
   CHECK_EQUAL(1u, bus.stats().reconnects);
   STRCMP_EQUAL(emu.path().c_str(), bus.port().device_path());
-  DOUBLES_EQUAL(0.3, bus.last_good().q_rad[2], kTick);
+  DOUBLES_EQUAL(0.3, bus.last_good().q_rad[2], kBusTick);
 }
 
 TEST(ExoBus, CyclesDoNotAllocate) {

@@ -11,12 +11,12 @@ using ace::hand::palm_anchors;
 
 namespace {
 
-struct Expected {
+struct AnchorExpected {
   double x;
   double y;
 };
 
-Expected expected_centre(std::size_t row) {
+AnchorExpected expected_centre(std::size_t row) {
   if (row < 24 * 24 * 2) {
     const std::size_t cell = row / 2;
     return {(static_cast<double>(cell % 24) + 0.5) / 24,
@@ -38,7 +38,7 @@ TEST(PalmAnchors, CountIs2016) {
 TEST(PalmAnchors, EveryRowMatchesTheGridFormula) {
   const auto& a = palm_anchors();
   for (std::size_t i = 0; i < a.size(); ++i) {
-    const Expected e = expected_centre(i);
+    const AnchorExpected e = expected_centre(i);
     DOUBLES_EQUAL(e.x, a[i].x, 1e-6);
     DOUBLES_EQUAL(e.y, a[i].y, 1e-6);
   }

@@ -38,11 +38,13 @@ struct HandChild {
   HandRun finish() {
     HandRun run;
     int status = 0;
-    if (pid > 0 && ::waitpid(pid, &status, 0) == pid && WIFEXITED(status)) {
-      run.exit_code = WEXITSTATUS(status);
-    }
+    const bool waited = pid > 0 && ::waitpid(pid, &status, 0) == pid;
+    if (waited && WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
     pid = -1;
     run.output = output_so_far();
+    if (waited && WIFSIGNALED(status)) {
+      run.output += "\n[the command died on signal " + std::to_string(WTERMSIG(status)) + "]\n";
+    }
     std::remove(output_path.c_str());
     return run;
   }

@@ -39,7 +39,7 @@ const std::string kUrdf =
     "  </joint>\n"                                                                  // 11
     "</robot>\n";                                                                   // 12
 
-std::string replaced(const std::string& from, const std::string& to) {
+std::string urdf_replaced(const std::string& from, const std::string& to) {
   std::string text = kUrdf;
   const std::size_t at = text.find(from);
   CHECK_TRUE(at != std::string::npos);
@@ -92,24 +92,25 @@ TEST(UrdfImport, DefaultAxisIsXAndFixedJointsFold) {
 }
 
 TEST(UrdfImport, ErrorsNameTheLine) {
-  expect_error(replaced("type=\"revolute\"", "type=\"floating\""),
+  expect_error(urdf_replaced("type=\"revolute\"", "type=\"floating\""),
                "bad.urdf:4:", "joint type 'floating' is not supported");
-  expect_error(replaced("    <limit lower=\"-1\" upper=\"1\" velocity=\"2\" effort=\"1\"/>\n", ""),
-               "bad.urdf:4:", "needs <limit>");
-  expect_error(replaced("lower=\"-1\"", "lower=\"3\""), "bad.urdf:7:", "lower limit exceeds");
-  expect_error(replaced("velocity=\"2\"", "velocity=\"0\""), "bad.urdf:7:", "velocity limit");
-  expect_error(replaced("xyz=\"0 0 0.1\"", "xyz=\"0 0 nan\""), "bad.urdf:6:", "not a finite");
-  expect_error(replaced("xyz=\"0 0 0.1\"", "xyz=\"0 0\""), "bad.urdf:6:", "three numbers");
-  expect_error(replaced("<origin xyz=\"0 0 0.1\" rpy=\"0 0 0\"/>", "<axis xyz=\"0 0 0\"/>"),
+  expect_error(
+      urdf_replaced("    <limit lower=\"-1\" upper=\"1\" velocity=\"2\" effort=\"1\"/>\n", ""),
+      "bad.urdf:4:", "needs <limit>");
+  expect_error(urdf_replaced("lower=\"-1\"", "lower=\"3\""), "bad.urdf:7:", "lower limit exceeds");
+  expect_error(urdf_replaced("velocity=\"2\"", "velocity=\"0\""), "bad.urdf:7:", "velocity limit");
+  expect_error(urdf_replaced("xyz=\"0 0 0.1\"", "xyz=\"0 0 nan\""), "bad.urdf:6:", "not a finite");
+  expect_error(urdf_replaced("xyz=\"0 0 0.1\"", "xyz=\"0 0\""), "bad.urdf:6:", "three numbers");
+  expect_error(urdf_replaced("<origin xyz=\"0 0 0.1\" rpy=\"0 0 0\"/>", "<axis xyz=\"0 0 0\"/>"),
                "bad.urdf:6:", "zero vector");
-  expect_error(replaced("<child link=\"l1\"/>", "<child link=\"l7\"/>"),
+  expect_error(urdf_replaced("<child link=\"l1\"/>", "<child link=\"l7\"/>"),
                "bad.urdf:5:", "unknown child link 'l7'");
-  expect_error(replaced("  </joint>\n  <joint name=\"j2\"", "  <joint name=\"j2\""),
+  expect_error(urdf_replaced("  </joint>\n  <joint name=\"j2\"", "  <joint name=\"j2\""),
                "bad.urdf:", "XML error");
   expect_error("<robot name=\"x\"><link name=\"a\"/></robot>", "bad.urdf:1:", "no joints");
   expect_error("<model/>", "bad.urdf:1:", "must be <robot>");
-  expect_error(replaced("    <origin xyz=\"0 0 0.1\"",
-                        "    <mimic joint=\"ghost\"/><origin xyz=\"0 0 0.1\""),
+  expect_error(urdf_replaced("    <origin xyz=\"0 0 0.1\"",
+                             "    <mimic joint=\"ghost\"/><origin xyz=\"0 0 0.1\""),
                "bad.urdf:4:", "mimics 'ghost'");
 }
 

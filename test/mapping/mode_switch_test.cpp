@@ -14,8 +14,8 @@ using namespace ace::mapping::test;
 
 namespace {
 
-constexpr int kLeft = 0;
-constexpr int kRight = 1;
+constexpr int kLeftArm = 0;
+constexpr int kRightArm = 1;
 constexpr int kHold = 20;
 constexpr int kRamp = 400;
 constexpr double kDt = 1e-3;
@@ -23,9 +23,9 @@ constexpr double kDt = 1e-3;
 MappingInput input(const Eigen::Vector3d& left, const Eigen::Vector3d& right) {
   MappingInput in;
   in.dt = kDt;
-  in.exo[kLeft].wrist_valid = in.exo[kRight].wrist_valid = true;
-  in.exo[kLeft].wrist = pose(left);
-  in.exo[kRight].wrist = pose(right);
+  in.exo[kLeftArm].wrist_valid = in.exo[kRightArm].wrist_valid = true;
+  in.exo[kLeftArm].wrist = pose(left);
+  in.exo[kRightArm].wrist = pose(right);
   return in;
 }
 
@@ -48,7 +48,7 @@ void track_normal(ModeMapper& m, MappingOutput& out) {
   for (int i = 0; i < kHold + kRamp + 10; ++i) m.step(input(kL0, kR0), out);
   const Eigen::Vector3d d(0.04, -0.02, 0.03);
   for (int i = 0; i < 50; ++i) m.step(input(kL0 + d, kR0 + d), out);
-  CHECK_TRUE(out.arm[kLeft].phase == ArmPhase::tracking);
+  CHECK_TRUE(out.arm[kLeftArm].phase == ArmPhase::tracking);
 }
 
 }  // namespace
@@ -91,7 +91,7 @@ TEST(ModeSwitch, HoldsThenRampsWithinTheVelocityLimit) {
   CHECK_TRUE(m.check_mode(Mode::mirror).is_ok());
   const Eigen::Vector3d d(0.04, -0.02, 0.03);
   const MappingInput still = input(kL0 + d, kR0 + d);
-  const Pose before[2] = {out.arm[kLeft].target, out.arm[kRight].target};
+  const Pose before[2] = {out.arm[kLeftArm].target, out.arm[kRightArm].target};
 
   m.request_mode(Mode::mirror);
   Pose previous[2] = {before[0], before[1]};
@@ -143,16 +143,16 @@ TEST(ModeSwitch, MirrorSymmetryAfterTheSwitch) {
   const Eigen::Vector3d d(0.04, -0.02, 0.03);
   m.request_mode(Mode::mirror);
   for (int i = 0; i < kHold + kRamp + 2; ++i) m.step(input(kL0 + d, kR0 + d), out);
-  const Eigen::Vector3d right_before = out.arm[kRight].target.position;
-  const Eigen::Vector3d left_before = out.arm[kLeft].target.position;
+  const Eigen::Vector3d right_before = out.arm[kRightArm].target.position;
+  const Eigen::Vector3d left_before = out.arm[kLeftArm].target.position;
   // The left exoskeleton moves 1 cm along +x and +y: the robot's right arm moves by the
   // half turn about z (-x, -y) times the position scale; the robot's left arm does not move.
   const Eigen::Vector3d move(0.01, 0.01, 0.0);
   m.step(input(kL0 + d + move, kR0 + d), out);
   const Eigen::Vector3d scale = config(Mode::mirror).left.position_scale;
   check_vec(Eigen::Vector3d(-move.x() * scale.x(), -move.y() * scale.y(), 0.0),
-            out.arm[kRight].target.position - right_before, 1e-12);
-  check_vec(Eigen::Vector3d::Zero(), out.arm[kLeft].target.position - left_before, 1e-12);
+            out.arm[kRightArm].target.position - right_before, 1e-12);
+  check_vec(Eigen::Vector3d::Zero(), out.arm[kLeftArm].target.position - left_before, 1e-12);
 }
 
 TEST(ModeSwitch, BackToNormalAndToBimanualStayContinuous) {
@@ -162,7 +162,7 @@ TEST(ModeSwitch, BackToNormalAndToBimanualStayContinuous) {
   const Eigen::Vector3d d(0.04, -0.02, 0.03);
   const MappingInput still = input(kL0 + d, kR0 + d);
   for (Mode next : {Mode::mirror, Mode::normal}) {
-    Pose previous[2] = {out.arm[kLeft].target, out.arm[kRight].target};
+    Pose previous[2] = {out.arm[kLeftArm].target, out.arm[kRightArm].target};
     m.request_mode(next);
     double max_step = 0.0;
     for (int i = 0; i < kHold + kRamp + 2; ++i) {
@@ -177,18 +177,18 @@ TEST(ModeSwitch, BackToNormalAndToBimanualStayContinuous) {
   }
   // Back in normal mode at the same operator pose: the arms sit at the normal initial poses.
   const MappingConfig c = config(Mode::normal);
-  check_vec(c.left.initial_position, out.arm[kLeft].target.position, 1e-9);
-  check_vec(c.right.initial_position, out.arm[kRight].target.position, 1e-9);
+  check_vec(c.left.initial_position, out.arm[kLeftArm].target.position, 1e-9);
+  check_vec(c.right.initial_position, out.arm[kRightArm].target.position, 1e-9);
 }
 
 TEST(ModeSwitch, StaleWristDuringTheSwitchHoldsTheSlot) {
   ModeMapper m;
   MappingOutput out;
   track_normal(m, out);
-  const Pose right_before = out.arm[kRight].target;
+  const Pose right_before = out.arm[kRightArm].target;
   m.request_mode(Mode::mirror);
   MappingInput stale = input(kL0, kR0);
-  stale.exo[kLeft].wrist_valid = stale.exo[kRight].wrist_valid = false;
+  stale.exo[kLeftArm].wrist_valid = stale.exo[kRightArm].wrist_valid = false;
   m.step(stale, out);  // the left exoskeleton now drives the right slot, without a wrist pose
-  check_vec(right_before.position, out.arm[kRight].target.position, 1e-12);
+  check_vec(right_before.position, out.arm[kRightArm].target.position, 1e-12);
 }

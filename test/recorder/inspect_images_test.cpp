@@ -46,7 +46,7 @@ void record(const std::string& path, int width, int height, int frames, int jpeg
   CHECK_TRUE(rec.stop().is_ok());
 }
 
-bool has_error(const EpisodeReport& r, const std::string& text) {
+bool has_image_error(const EpisodeReport& r, const std::string& text) {
   for (const auto& e : r.errors)
     if (e.find(text) != std::string::npos) return true;
   return false;
@@ -132,11 +132,12 @@ TEST(InspectImages, JpegFramesReportTheirSizeAndEveryRowIsChecked) {
 
   set_row(path, "/observations/images/wrist", 35, {1, 2, 3, 4, 5});
   CHECK_TRUE(inspect_episode(path, r).is_ok());
-  CHECK_TRUE(has_error(r, "/observations/images/wrist: frame 35 is not a JPEG (5 bytes)"));
+  CHECK_TRUE(has_image_error(r, "/observations/images/wrist: frame 35 is not a JPEG (5 bytes)"));
 
   set_int_attribute(path, "/observations/images/wrist", "width", 100);
   CHECK_TRUE(inspect_episode(path, r).is_ok());
-  CHECK_TRUE(has_error(r, "/observations/images/wrist: frame 0 is 64x48, the dataset says 100x48"));
+  CHECK_TRUE(
+      has_image_error(r, "/observations/images/wrist: frame 0 is 64x48, the dataset says 100x48"));
 }
 #endif
 

@@ -15,7 +15,7 @@ using namespace ace::retarget::test;
 
 namespace {
 
-[[maybe_unused]] const bool kYamlWarmedUp = [] {
+[[maybe_unused]] const bool kObjectiveYamlWarmedUp = [] {
   kinematics::ModelSpec spec;
   (void)kinematics::load_model_file(source_path("robots/inspire_hand/right_hand.yaml"), spec);
   return true;

@@ -17,7 +17,7 @@ using namespace ace::retarget::test;
 
 namespace {
 
-[[maybe_unused]] const bool kYamlWarmedUp = [] {
+[[maybe_unused]] const bool kSolverYamlWarmedUp = [] {
   kinematics::ModelSpec spec;
   (void)kinematics::load_model_file(source_path("robots/ability_hand/left_hand.yaml"), spec);
   return true;

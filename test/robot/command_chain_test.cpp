@@ -14,8 +14,8 @@ using ace::Nanos;
 
 namespace {
 constexpr Nanos kMs = ace::kNanosPerMilli;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kTol = 1e-12;
+constexpr double kChainNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kChainTol = 1e-12;
 
 // Two arm joints in [-1, 1] rad, 1 rad/s, 10 rad/s^2; one gripper joint in [0, 0.04] m without
 // rate limits; 100 Hz; watchdog 50 ms; enable threshold 0.1 rad.
@@ -112,7 +112,7 @@ TEST(CommandChain, EnableStartsAtTheMeasuredPosition) {
 }
 
 TEST(CommandChain, EnableRefusesNonFiniteMeasurement) {
-  const ChainResult r = chain.enable(measured(kNaN, 0.0), command(0.0, 0.0, 0.0, 0), 0, out);
+  const ChainResult r = chain.enable(measured(kChainNaN, 0.0), command(0.0, 0.0, 0.0, 0), 0, out);
   CHECK(r.action == ChainAction::Block);
   CHECK_EQUAL(reason_bit(ChainReason::NonFinite), r.reasons);
 }
@@ -126,13 +126,13 @@ TEST(CommandChain, FirstStepsAreRateLimitedFromTheMeasuredPosition) {
   CHECK_EQUAL(
       reason_bit(ChainReason::VelocityLimited) | reason_bit(ChainReason::AccelerationLimited),
       r.reasons);
-  DOUBLES_EQUAL(0.051, out.arm[0], kTol);
-  DOUBLES_EQUAL(-0.019, out.arm[1], kTol);
+  DOUBLES_EQUAL(0.051, out.arm[0], kChainTol);
+  DOUBLES_EQUAL(-0.019, out.arm[1], kChainTol);
   DOUBLES_EQUAL(0.03, out.hand[0], 0.0);  // no rate limit on the gripper
   // v = 0.2: 0.053 and -0.017.
   r = chain.step(command(0.1, 0.0, 0.03, 20 * kMs), 20 * kMs, out);
-  DOUBLES_EQUAL(0.053, out.arm[0], kTol);
-  DOUBLES_EQUAL(-0.017, out.arm[1], kTol);
+  DOUBLES_EQUAL(0.053, out.arm[0], kChainTol);
+  DOUBLES_EQUAL(-0.017, out.arm[1], kChainTol);
 }
 
 TEST(CommandChain, OutOfLimitTargetsAreClampedBeforeRateLimiting) {
@@ -140,8 +140,8 @@ TEST(CommandChain, OutOfLimitTargetsAreClampedBeforeRateLimiting) {
   // Gripper 0.5 -> 0.04; joint 0 target 5 -> 1 then rate limited to 0.051 as above.
   const ChainResult r = chain.step(command(5.0, -0.02, 0.5, 10 * kMs), 10 * kMs, out);
   CHECK_TRUE(has_reason(r.reasons, ChainReason::PositionClamped));
-  DOUBLES_EQUAL(0.051, out.arm[0], kTol);
-  DOUBLES_EQUAL(-0.02, out.arm[1], kTol);
+  DOUBLES_EQUAL(0.051, out.arm[0], kChainTol);
+  DOUBLES_EQUAL(-0.02, out.arm[1], kChainTol);
   DOUBLES_EQUAL(0.04, out.hand[0], 0.0);
 }
 
@@ -149,12 +149,12 @@ TEST(CommandChain, NonFiniteIsRejectedAndHeld) {
   enable_near();
   chain.step(command(0.1, 0.0, 0.02, 10 * kMs), 10 * kMs, out);  // 0.051 at 0.1 rad/s
   // Hold: braking at 10 rad/s^2 takes 0.1 rad/s to 0 in one cycle, so the position stays.
-  const ChainResult r = chain.step(command(kNaN, 0.0, 0.02, 20 * kMs), 20 * kMs, out);
+  const ChainResult r = chain.step(command(kChainNaN, 0.0, 0.02, 20 * kMs), 20 * kMs, out);
   CHECK(r.action == ChainAction::Send);
   CHECK_EQUAL(reason_bit(ChainReason::NonFinite), r.reasons);
-  DOUBLES_EQUAL(0.051, out.arm[0], kTol);
-  DOUBLES_EQUAL(-0.019, out.arm[1], kTol);
-  DOUBLES_EQUAL(0.02, out.hand[0], kTol);
+  DOUBLES_EQUAL(0.051, out.arm[0], kChainTol);
+  DOUBLES_EQUAL(-0.019, out.arm[1], kChainTol);
+  DOUBLES_EQUAL(0.02, out.hand[0], kChainTol);
 }
 
 TEST(CommandChain, WrongCountsAreRejectedAndHeld) {
@@ -174,12 +174,12 @@ TEST(CommandChain, WatchdogHoldsWhenCommandsStopAndResumes) {
   ChainResult r = chain.step(command(0.1, 0.0, 0.02, 10 * kMs), 61 * kMs, out);
   CHECK(r.action == ChainAction::Send);
   CHECK_EQUAL(reason_bit(ChainReason::WatchdogHold), r.reasons);
-  DOUBLES_EQUAL(0.051, out.arm[0], kTol);
+  DOUBLES_EQUAL(0.051, out.arm[0], kChainTol);
   // A fresh command resumes limiting from the held position at rest: 0.051 + 0.001.
   r = chain.step(command(0.1, 0.0, 0.02, 70 * kMs), 71 * kMs, out);
   CHECK(r.action == ChainAction::Send);
   CHECK_FALSE(has_reason(r.reasons, ChainReason::WatchdogHold));
-  DOUBLES_EQUAL(0.052, out.arm[0], kTol);
+  DOUBLES_EQUAL(0.052, out.arm[0], kChainTol);
 }
 
 TEST(CommandChain, WatchdogStopsWhenTheRobotCannotHold) {
@@ -220,14 +220,14 @@ TEST(CommandChain, EStopStopsOnceThenBlocksUntilResetAndEnable) {
 TEST(CommandChain, OrderEStopBeforeWatchdogBeforeFiniteBeforeClamp) {
   enable_near();
   // NaN in one joint and an out-of-limit other: rejected as non-finite, never clamped.
-  ChainResult r = chain.step(command(kNaN, 7.0, 0.02, 10 * kMs), 10 * kMs, out);
+  ChainResult r = chain.step(command(kChainNaN, 7.0, 0.02, 10 * kMs), 10 * kMs, out);
   CHECK_EQUAL(reason_bit(ChainReason::NonFinite), r.reasons);
   // Stale and NaN: the watchdog speaks first.
-  r = chain.step(command(kNaN, 0.0, 0.02, 10 * kMs), 100 * kMs, out);
+  r = chain.step(command(kChainNaN, 0.0, 0.02, 10 * kMs), 100 * kMs, out);
   CHECK_EQUAL(reason_bit(ChainReason::WatchdogHold), r.reasons);
   // Latched e-stop with a stale NaN command: only the e-stop.
   chain.trigger_estop();
-  r = chain.step(command(kNaN, 0.0, 0.02, 10 * kMs), 200 * kMs, out);
+  r = chain.step(command(kChainNaN, 0.0, 0.02, 10 * kMs), 200 * kMs, out);
   CHECK(r.action == ChainAction::Stop);
   CHECK_EQUAL(reason_bit(ChainReason::EStop), r.reasons);
 }
@@ -270,7 +270,7 @@ TEST(CommandChain, HotPathDoesNotAllocate) {
   for (int i = 1; i <= 100; ++i) {
     chain.step(command(0.3, -0.3, 0.01, i * 10 * kMs), i * 10 * kMs, out);
   }
-  chain.step(command(kNaN, 0.0, 0.0, 1010 * kMs), 1010 * kMs, out);
+  chain.step(command(kChainNaN, 0.0, 0.0, 1010 * kMs), 1010 * kMs, out);
   chain.trigger_estop();
   chain.step(command(0, 0, 0, 1020 * kMs), 1020 * kMs, out);
   CHECK_EQUAL(0u, scope.allocations());

@@ -12,6 +12,7 @@
 #include "hal/sim/sim_presets.hpp"
 #include "hal/sim/sim_renderer.hpp"
 #include "pipeline/kinematics/model_yaml.hpp"
+#include "test/common/rgb_checks.hpp"
 #include "test/sim/sim_test_util.hpp"
 
 #if defined(__has_feature)
@@ -60,26 +61,7 @@ kinematics::Chain chain_of(const std::string& relative) {
 #endif
 }
 
-// The image helpers below are unused under TSan, which leaves the renderer tests out.
-// Pixels that differ from the top-left corner (the background) by more than a little.
-[[maybe_unused]] double foreground_fraction(const RgbImage& im) {
-  std::size_t n = 0;
-  for (std::size_t p = 0; p < im.rgb.size(); p += 3) {
-    const int d = std::abs(im.rgb[p] - im.rgb[0]) + std::abs(im.rgb[p + 1] - im.rgb[1]) +
-                  std::abs(im.rgb[p + 2] - im.rgb[2]);
-    if (d > 30) ++n;
-  }
-  return static_cast<double>(n) / static_cast<double>(im.rgb.size() / 3);
-}
-
-[[maybe_unused]] std::size_t differing_pixels(const RgbImage& a, const RgbImage& b) {
-  std::size_t n = 0;
-  for (std::size_t p = 0; p + 2 < a.rgb.size() && p + 2 < b.rgb.size(); p += 3) {
-    if (a.rgb[p] != b.rgb[p] || a.rgb[p + 1] != b.rgb[p + 1] || a.rgb[p + 2] != b.rgb[p + 2]) ++n;
-  }
-  return n;
-}
-
+// The helpers below are unused under TSan, which leaves the renderer tests out.
 [[maybe_unused]] robot::RobotState franka_state(double j1) {
   robot::RobotState s;
   s.arm_count = 7;
@@ -163,16 +145,16 @@ TEST(SimRenderer, RendersTheArmHeadless) {
   CHECK_EQUAL(320, a.width);
   CHECK_EQUAL(240, a.height);
   CHECK_EQUAL(320u * 240u * 3u, a.rgb.size());
-  const double fg = foreground_fraction(a);
+  const double fg = ace::test_image::foreground_fraction(a.rgb);
   CHECK_TEXT(fg > 0.02 && fg < 0.98, std::to_string(fg).c_str());
   // Turning the base joint moves the arm in the picture.
   RgbImage b;
   CHECK_TRUE(r.render(franka_state(1.2), b).is_ok());
-  CHECK(differing_pixels(a, b) > 500);
+  CHECK(ace::test_image::differing_pixels(a.rgb, b.rgb) > 500);
   // The same state renders the same picture.
   RgbImage c;
   CHECK_TRUE(r.render(franka_state(0.0), c).is_ok());
-  CHECK_EQUAL(0u, differing_pixels(a, c));
+  CHECK_EQUAL(0u, ace::test_image::differing_pixels(a.rgb, c.rgb));
 }
 
 TEST(SimRenderer, WritesAPng) {

@@ -169,13 +169,16 @@ TEST(H1RunVcan, ConfigSelectsTheCanBackendWhichEnablesAtTheMeasuredPoseAndStopsO
   const Status s = p->start();
   if (!s) FAIL(s.message().c_str());
   p->request_start();
-  for (int i = 0; i < 800 && p->robot_stage(0)->sent() < 100; ++i) {
+  // Up to 30 s: the emulated VM under a sanitizer runs the 125 Hz command stream many times
+  // slower than a board would; the loops end as soon as the condition holds.
+  for (int i = 0; i < 6000 && !p->failed() && p->robot_stage(0)->sent() < 100; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+  if (p->failed()) FAIL(("the pipeline failed before any silent motor: " + p->failure()).c_str());
   CHECK(p->robot_stage(0)->sent() >= 100);
   LONGS_EQUAL(6, p->robot_stage(0)->state().hand_count);
   rig.silence_motor(3);
-  for (int i = 0; i < 800 && !p->failed(); ++i) {
+  for (int i = 0; i < 6000 && !p->failed(); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   CHECK(p->failed());

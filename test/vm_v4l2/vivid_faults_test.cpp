@@ -19,7 +19,7 @@ using ace::Nanos;
 
 namespace {
 
-bool contains(const std::string& text, const char* part) {
+bool text_mentions(const std::string& text, const char* part) {
   return text.find(part) != std::string::npos;
 }
 
@@ -53,8 +53,8 @@ TEST(VividFaults, MissingNodeIsNamed) {
   V4l2Camera cam;
   const ace::Status s = cam.configure(small("/dev/video63"));
   CHECK_FALSE(s.is_ok());
-  CHECK_TRUE(contains(s.message(), "/dev/video63"));
-  CHECK_TRUE(contains(s.message(), "No such file or directory"));
+  CHECK_TRUE(text_mentions(s.message(), "/dev/video63"));
+  CHECK_TRUE(text_mentions(s.message(), "No such file or directory"));
 }
 
 TEST(VividFaults, AnOutputNodeIsNotACaptureDevice) {
@@ -62,7 +62,7 @@ TEST(VividFaults, AnOutputNodeIsNotACaptureDevice) {
   const std::string node = test::vivid_output_node();
   const ace::Status s = cam.configure(small(node));
   CHECK_FALSE(s.is_ok());
-  CHECK_TRUE_TEXT(contains(s.message(), (node + " is not a video capture device").c_str()),
+  CHECK_TRUE_TEXT(text_mentions(s.message(), (node + " is not a video capture device").c_str()),
                   s.message().c_str());
 }
 
@@ -72,8 +72,8 @@ TEST(VividFaults, MjpegIsRefusedNamingWhatTheDeviceOffers) {
   cfg.format = PixelFormat::Mjpeg;
   const ace::Status s = cam.configure(cfg);
   CHECK_FALSE(s.is_ok());
-  CHECK_TRUE_TEXT(contains(s.message(), "does not offer MJPEG"), s.message().c_str());
-  CHECK_TRUE_TEXT(contains(s.message(), "it offers: YUYV"), s.message().c_str());
+  CHECK_TRUE_TEXT(text_mentions(s.message(), "does not offer MJPEG"), s.message().c_str());
+  CHECK_TRUE_TEXT(text_mentions(s.message(), "it offers: YUYV"), s.message().c_str());
   CHECK_FALSE(cam.is_open());
 }
 
@@ -84,8 +84,8 @@ TEST(VividFaults, ASecondUserOfAStreamingDeviceIsToldItIsBusy) {
   CHECK_TRUE(first.start().is_ok());
   const ace::Status s = second.configure(small(node));
   CHECK_FALSE(s.is_ok());
-  CHECK_TRUE_TEXT(contains(s.message(), "Device or resource busy"), s.message().c_str());
-  CHECK_TRUE_TEXT(contains(s.message(), "another program is streaming"), s.message().c_str());
+  CHECK_TRUE_TEXT(text_mentions(s.message(), "Device or resource busy"), s.message().c_str());
+  CHECK_TRUE_TEXT(text_mentions(s.message(), "another program is streaming"), s.message().c_str());
   // The first one is unaffected.
   Frame f;
   CHECK_TRUE(first.wait(f, monotonic_now() + 2 * kNanosPerSecond) == CaptureResult::Frame);
