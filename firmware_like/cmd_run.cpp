@@ -179,12 +179,15 @@ constexpr cli::Option kOptions[] = {
      "the right wrist camera is this video (or image folder), tracked by the hand tracker "
      "(models: scripts/fetch-models); it loops at its end, so --duration sets the run's length",
      nullptr},
+    {"video-left", "PATH",
+     "the left wrist camera is this video (or image folder); with or without --video", nullptr},
     {"record", "DIR",
      "record episodes to DIR/episode_<n>.hdf5 (every stream; the first starts at once, keys "
      "and gRPC start more)",
      nullptr},
     {"record-jpeg", "QUALITY",
-     "with --record --video: store the camera frames as JPEG of this quality (1..100), or raw "
+     "with --record and a camera or video: store the camera frames as JPEG of this quality "
+     "(1..100), or raw "
      "(0) (overrides record.jpeg_quality, default 90)",
      nullptr},
     {"record-wait", nullptr,
@@ -362,9 +365,11 @@ int run(int argc, char** argv, int first) {
   if (args.has("fifo")) config.control_fifo_priority = static_cast<int>(fifo);
   if (args.has("cpu")) config.control_cpu = static_cast<int>(cpu);
   if (args.has("telemetry")) config.telemetry_file = args.get("telemetry");
-  if (args.has("video")) {
+  if (args.has("video") || args.has("video-left")) {
+    // Videos replace the configured hand source; a side given no video keeps the configured one.
     config.hand_source = app::HandSource::video;
-    config.video = args.get("video");
+    if (args.has("video-left")) config.hand_input[0].video = args.get("video-left");
+    if (args.has("video")) config.hand_input[1].video = args.get("video");
   }
   if (args.has("record-jpeg")) {
     long quality = 0;

@@ -19,7 +19,9 @@
     "safe enable refused: the first target is too far from the measured position")               \
   X(RobotLinkLost, "robot_link_lost", "the robot link failed; the robot was stopped")            \
   X(EStop, "estop", "emergency stop: the robot was stopped and commands are blocked")            \
-  X(RingDrop, "ring_drop", "a ring between stages was full; the newest message was dropped")
+  X(RingDrop, "ring_drop", "a ring between stages was full; the newest message was dropped")     \
+  X(CameraLost, "camera_lost",                                                                   \
+    "a wrist camera vanished or went silent; its hand holds, the camera is reopened every second")
 
 namespace ace::app {
 

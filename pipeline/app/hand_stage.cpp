@@ -7,25 +7,36 @@
 namespace ace::app {
 
 Status HandStage::configure() {
-  if (config_.source == HandSource::video) {
+  if (config_.source == HandSource::video || config_.source == HandSource::camera) {
+    const bool live = config_.source == HandSource::camera;
     tracker_ = std::make_unique<hand::HandTracker>();
-    // One inference thread: the vision loop's step must not depend on a thread pool's wake-ups.
-    if (Status s =
-            tracker_->configure(config_.model_dir, hand::ModelVariant::kFull, config_.tracked_side);
+    // One inference thread by default: the vision loop's step should not depend on a thread
+    // pool's wake-ups; hand.threads trades that for speed on a slow CPU.
+    hand::HandTrackerOptions options;
+    options.threads = config_.threads;
+    const hand::ModelVariant variant =
+        config_.model == HandModel::lite ? hand::ModelVariant::kLite : hand::ModelVariant::kFull;
+    if (Status s = tracker_->configure(config_.model_dir, variant, config_.tracked_side, options);
         !s) {
       return Status::error("hand tracker: " + s.message() +
                            " (scripts/fetch-models downloads the models into build/models)");
     }
-    VideoFeederConfig vc;
-    vc.path = config_.video;
+    FrameFeederConfig vc;
+    vc.path = live ? config_.input.device : config_.input.video;
+    vc.live = live;
+    vc.width = config_.input.width;
+    vc.height = config_.input.height;
+    vc.fps = config_.input.fps;
+    vc.format = config_.input.format;
+    vc.name = config_.name;
     vc.capacity = config_.ring_capacity;
     if (record_sink_ != nullptr) {
       vc.record_width = record_width_;
       vc.record_height = record_height_;
       vc.record_sink = record_sink_;
     }
-    feeder_ = std::make_unique<VideoFeeder>();
-    if (Status s = feeder_->configure(vc); !s) return s;
+    feeder_ = std::make_unique<FrameFeeder>();
+    if (Status s = feeder_->configure(vc); !s) return std::move(s).context(config_.name);
   }
   if (config_.effector == EndEffector::ability_hand ||
       config_.effector == EndEffector::inspire_hand) {
@@ -95,7 +106,9 @@ void HandStage::step(const CycleInfo& cycle) noexcept {
       feeder_->anchor(cycle.deadline + 2 * cycle.period - cycle.period / 3);
       started_ = true;
     }
-    step_video();
+    if (config_.faults != nullptr)
+      config_.faults->set(AppFault::CameraLost, feeder_->camera_lost());
+    step_tracked();
   } else {
     step_scripted(cycle);
   }
@@ -119,8 +132,8 @@ void HandStage::step_scripted(const CycleInfo& cycle) noexcept {
   publish(msg, cycle.start, capture);
 }
 
-void HandStage::step_video() noexcept {
-  VideoFrame frame;
+void HandStage::step_tracked() noexcept {
+  FeedFrame frame;
   // No new frame: the channel keeps the last message, whose age the control loop judges.
   if (!feeder_->take_newest(frame)) return;
   const Nanos t0 = monotonic_now();
@@ -148,23 +161,33 @@ void HandStage::step_video() noexcept {
     (void)record_sink_->offer_image(record_camera_, *frame.record);
 }
 
-void print_video_summary(std::FILE* out, const HandStage& stage) {
+void print_camera_summary(std::FILE* out, const HandStage& stage) {
   const HandTrackingCounters& t = stage.tracking();
-  const VideoFeederCounters r = stage.feeder()->counters();
+  const FrameFeeder& feeder = *stage.feeder();
+  const FrameFeederCounters r = feeder.counters();
   const double mean_ms =
       t.frames > 0 ? static_cast<double>(t.tracker_total) * 1e-6 / static_cast<double>(t.frames)
                    : 0.0;
   std::fprintf(
       out,
-      "  %s video: %llu frames tracked, %llu with the hand, %llu palm detections; "
+      "  %s %s: %llu frames tracked, %llu with the hand, %llu palm detections; "
       "tracker mean %.2f ms, max %.2f ms; ring offered %llu written %llu dropped %llu "
       "superseded %llu, video loops %llu%s\n",
-      stage.name(), static_cast<unsigned long long>(t.frames),
+      stage.name(), feeder.live() ? "camera" : "video", static_cast<unsigned long long>(t.frames),
       static_cast<unsigned long long>(t.with_hand), static_cast<unsigned long long>(t.detections),
       mean_ms, static_cast<double>(t.tracker_max) * 1e-6,
       static_cast<unsigned long long>(r.offered), static_cast<unsigned long long>(r.written),
       static_cast<unsigned long long>(r.dropped), static_cast<unsigned long long>(r.superseded),
       static_cast<unsigned long long>(r.loops), r.failed ? ", DECODING FAILED" : "");
+  if (!feeder.live()) return;
+  std::fprintf(out,
+               "  %s camera %s: driver dropped %llu, corrupt %llu, lost %llu time(s), "
+               "reconnected %llu time(s)%s\n",
+               stage.name(), feeder.description().c_str(),
+               static_cast<unsigned long long>(r.driver_dropped),
+               static_cast<unsigned long long>(r.corrupt), static_cast<unsigned long long>(r.lost),
+               static_cast<unsigned long long>(r.reconnects),
+               feeder.camera_lost() ? ", LOST at the end" : "");
 }
 
 }  // namespace ace::app

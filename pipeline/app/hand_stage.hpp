@@ -6,10 +6,12 @@
 // control loop reads without waiting. A frame without a hand publishes present = false; the
 // control loop then holds the hand's last target.
 //
-// Sources: scripted (pipeline/app/scripted_hand.hpp, one message per cycle) or video: the
-// hand tracker (pipeline/hand/hand_tracker.hpp) on the newest frame of a VideoFeeder, at most
-// one tracker pass per cycle, one message per new frame, stamped with the frame's capture time.
-// The models load and the feeder's ring is allocated at configure(); step() allocates nothing.
+// Sources: scripted (pipeline/app/scripted_hand.hpp, one message per cycle), video or camera:
+// the hand tracker (pipeline/hand/hand_tracker.hpp) on the newest frame of this stage's own
+// FrameFeeder, at most one tracker pass per cycle, one message per new frame, stamped with the
+// frame's capture time. The models load, the camera opens and the feeder's ring is allocated at
+// configure(); step() allocates nothing. While a live camera is lost the stage raises
+// camera_lost (and publishes nothing: the hand goes stale and holds).
 //
 // Recording (record_frames()): each frame the tracker takes is also offered, scaled to the
 // recording size by the feeder's thread, to one camera stream of the recorder; the vision loop
@@ -22,10 +24,10 @@
 
 #include "firmware_like/stage.hpp"
 #include "pipeline/app/app_faults.hpp"
+#include "pipeline/app/frame_feeder.hpp"
 #include "pipeline/app/latency.hpp"
 #include "pipeline/app/messages.hpp"
 #include "pipeline/app/run_config.hpp"
-#include "pipeline/app/video_feeder.hpp"
 #include "pipeline/hand/hand_tracker.hpp"
 #include "pipeline/retarget/vector_retargeter.hpp"
 
@@ -38,15 +40,18 @@ struct HandStageConfig {
   bool robot_left = false;                   // which robot hand model to retarget onto
   double phase_s = 2.0;
   double script_offset_s = 0.0;  // the two scripted hands need not move in step
-  // source video:
-  std::string video;
+  // source video or camera: input.video, or input.device in its mode
+  HandInputSettings input;
   std::string model_dir = "build/models";
+  HandModel model = HandModel::full;
+  int threads = 1;              // inference threads of the tracker
+  AppFaults* faults = nullptr;  // camera_lost goes here (optional)
   hand::HandSide tracked_side = hand::HandSide::kRight;
   int ring_capacity = 6;  // frames: 5 queued (167 ms at 30 fps) while the vision loop is held up
 };
 
 struct HandTrackingCounters {
-  std::uint64_t frames = 0;     // video frames tracked
+  std::uint64_t frames = 0;     // camera frames tracked
   std::uint64_t with_hand = 0;  // of which gave a usable hand
   std::uint64_t detections = 0;
   Nanos tracker_total = 0;  // time in the tracker, summed over the frames
@@ -68,7 +73,7 @@ class HandStage final : public Stage {
   void set_hand_visible(bool visible) noexcept {
     visible_.store(visible, std::memory_order_relaxed);
   }
-  // Before configure() (RecordBridge::start), source video only: the frames this stage tracks
+  // Before configure() (RecordBridge::start), source video or camera: the frames this stage tracks
   // go to camera `camera` of `sink`, scaled to width x height.
   void record_frames(recorder::RecordSink& sink, std::size_t camera, int width,
                      int height) noexcept {
@@ -77,17 +82,18 @@ class HandStage final : public Stage {
     record_width_ = width;
     record_height_ = height;
   }
+  const HandStageConfig& settings() const noexcept { return config_; }
   int joint_count() const noexcept { return joints_; }
   const retarget::VectorRetargeter* retargeter() const noexcept { return retargeter_.get(); }
-  // Source video only (null otherwise). Counters: the vision loop's thread, or after stop.
-  const VideoFeeder* feeder() const noexcept { return feeder_.get(); }
+  // Source video or camera (null otherwise). Counters: the vision loop's thread, or after stop.
+  const FrameFeeder* feeder() const noexcept { return feeder_.get(); }
   const HandTrackingCounters& tracking() const noexcept { return tracking_; }
-  // The tracker's result on the last video frame (wrist-frame keypoints, presence).
+  // The tracker's result on the last camera frame (wrist-frame keypoints, presence).
   const hand::HandResult& last_result() const noexcept { return result_; }
 
  private:
   void step_scripted(const CycleInfo& cycle) noexcept;
-  void step_video() noexcept;
+  void step_tracked() noexcept;
   // Fills the keypoints from keypoints_ and the retargeted joints; present false when the
   // retargeting fails.
   void fill(HandFrame& f) noexcept;
@@ -104,7 +110,7 @@ class HandStage final : public Stage {
   bool started_ = false;
   SequenceCounter seq_;
   hand::HandPoints keypoints_{};
-  std::unique_ptr<VideoFeeder> feeder_;
+  std::unique_ptr<FrameFeeder> feeder_;
   std::unique_ptr<hand::HandTracker> tracker_;
   hand::HandResult result_;
   HandTrackingCounters tracking_;
@@ -113,7 +119,8 @@ class HandStage final : public Stage {
   int record_width_ = 0, record_height_ = 0;
 };
 
-// One summary line for a video-fed hand stage: frames, hands found, tracker time, ring counters.
-void print_video_summary(std::FILE* out, const HandStage& stage);
+// One summary line for a camera-fed hand stage (video or live): frames, hands found, tracker
+// time, ring counters; for a live camera also driver drops, corrupt frames, losses, reconnects.
+void print_camera_summary(std::FILE* out, const HandStage& stage);
 
 }  // namespace ace::app

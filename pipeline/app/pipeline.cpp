@@ -70,11 +70,12 @@ Status Pipeline::build_exo(int e) {
   exo_[static_cast<std::size_t>(e)] = std::make_unique<ExoStage>(
       c, *wrist_rings_[static_cast<std::size_t>(e)], faults_, *telemetry_);
 
-  // One video is one camera: it feeds the right exoskeleton arm's hand, or the left one's when
-  // the right arm is off.
-  const bool video_elsewhere =
-      config_.hand_source == HandSource::video && e == 0 && config_.exo[1].enabled;
-  if (config_.hand_source != HandSource::none && !video_elsewhere) {
+  // One camera per exoskeleton arm, each with its own feeder: an arm without one (no video or
+  // device for it) has no hand stage, so its hand holds.
+  const bool tracked =
+      config_.hand_source == HandSource::video || config_.hand_source == HandSource::camera;
+  const HandInputSettings* input = tracked ? hand_input_of(config_, e) : nullptr;
+  if (config_.hand_source != HandSource::none && (!tracked || input != nullptr)) {
     const int r =
         static_cast<int>(mapping::robot_side(config_.mapping.mode, static_cast<mapping::Side>(e)));
     const bool drives = (e == 0 ? config_.mapping.left.enabled : config_.mapping.right.enabled) &&
@@ -86,8 +87,11 @@ Status Pipeline::build_exo(int e) {
     h.robot_left = r == 0;
     h.phase_s = config_.script_phase_s;
     h.script_offset_s = e == 0 ? 0.0 : 0.37 * config_.script_phase_s;
-    h.video = config_.video;
+    if (input != nullptr) h.input = *input;
     h.model_dir = config_.model_dir;
+    h.model = config_.hand_model;
+    h.threads = config_.hand_threads;
+    h.faults = &faults_;
     h.tracked_side = e == 0 ? hand::HandSide::kLeft : hand::HandSide::kRight;
     hand_channels_[static_cast<std::size_t>(e)] = std::make_unique<HandChannel>();
     hands_[static_cast<std::size_t>(e)] =
@@ -388,7 +392,7 @@ void Pipeline::print_summary(std::FILE* out) {
                  static_cast<unsigned long long>(r->holds()), reasons);
   }
   for (const auto& h : hands_) {
-    if (h && h->feeder()) print_video_summary(out, *h);
+    if (h && h->feeder()) print_camera_summary(out, *h);
   }
   std::fprintf(out, "  start gesture: %s\n", motion_->started() ? "seen, tracking" : "not seen");
   std::fprintf(out, "  ring drops: %llu\n", static_cast<unsigned long long>(ring_drops()));

@@ -103,32 +103,42 @@ Status RecordBridge::start(Pipeline& pipeline, const RecordOptions& options, Tap
   e.wrist_count = std::max<std::size_t>(wrists, 1);
   e.record_hand = hands > 0;
   e.hand_count = std::max<std::size_t>(hands, 1);
-  // One video is one camera, on the wrist of the exoskeleton arm whose hand it shows.
-  HandStage* camera_stage = nullptr;
+  // Each fed hand stage is one camera, on the wrist of the exoskeleton arm whose hand it shows.
+  HandStage* camera_stages[2] = {nullptr, nullptr};
+  std::string camera_sources[2];
   cameras_.clear();
-  for (int s = 0; s < 2 && config.hand_source == HandSource::video; ++s) {
-    if (pipeline.hand_stage(s) == nullptr) continue;
-    camera_stage = pipeline.hand_stage(s);
-    cameras_ = {std::string(s == 0 ? "left" : "right") + "_wrist"};
+  const bool tracked =
+      config.hand_source == HandSource::video || config.hand_source == HandSource::camera;
+  for (int s = 0; s < 2 && tracked; ++s) {
+    // Before the stages configure: the feeders do not exist yet, their settings do.
+    const HandStage* stage = pipeline.hand_stage(s);
+    if (stage == nullptr) continue;
+    camera_stages[cameras_.size()] = pipeline.hand_stage(s);
+    camera_sources[cameras_.size()] = describe_hand_input(config, stage->settings().input);
+    cameras_.push_back(std::string(s == 0 ? "left" : "right") + "_wrist");
   }
   const RecordSettings& rs = config.record;
   std::string cameras_note = config.hand_source == HandSource::scripted
                                  ? "none: the hands are scripted, no camera delivers frames"
                                  : "none: this run's hand source delivers no camera frames";
-  if (camera_stage != nullptr) {
+  if (!cameras_.empty()) {
     if (rs.jpeg_quality > 0 && !recorder::jpeg_available()) {
       return Status::error(
           "record: JPEG frames need OpenCV's image codecs, which this build lacks; record raw "
           "frames with record.jpeg_quality: 0 (or --record-jpeg 0)");
     }
-    e.cameras = {{cameras_[0], static_cast<std::size_t>(rs.image_width),
-                  static_cast<std::size_t>(rs.image_height)}};
+    e.cameras.clear();
+    cameras_note.clear();
+    for (std::size_t i = 0; i < cameras_.size(); ++i) {
+      e.cameras.push_back({cameras_[i], static_cast<std::size_t>(rs.image_width),
+                           static_cast<std::size_t>(rs.image_height)});
+      cameras_note += (i > 0 ? "; " : "") + cameras_[i] + ": the frames of " + camera_sources[i] +
+                      " the hand tracker took, scaled to " + std::to_string(rs.image_width) + "x" +
+                      std::to_string(rs.image_height) + ", " +
+                      (rs.jpeg_quality > 0 ? "JPEG quality " + std::to_string(rs.jpeg_quality)
+                                           : std::string("raw RGB"));
+    }
     e.jpeg_quality = rs.jpeg_quality;
-    cameras_note = cameras_[0] + ": the frames of " + config.video +
-                   " the hand tracker took, scaled to " + std::to_string(rs.image_width) + "x" +
-                   std::to_string(rs.image_height) + ", " +
-                   (rs.jpeg_quality > 0 ? "JPEG quality " + std::to_string(rs.jpeg_quality)
-                                        : std::string("raw RGB"));
   }
   recorder::EpisodeMetadata& md = e.metadata;
   md.platform = config.platform;
@@ -149,8 +159,8 @@ Status RecordBridge::start(Pipeline& pipeline, const RecordOptions& options, Tap
   record_ = std::make_unique<recorder::ControlRecord>();
   episodes_ = std::make_unique<recorder::EpisodeControl>(*recorder_, session);
   tap.sink = &recorder_->sink();
-  if (camera_stage != nullptr)
-    camera_stage->record_frames(recorder_->sink(), 0, rs.image_width, rs.image_height);
+  for (std::size_t i = 0; i < cameras_.size(); ++i)
+    camera_stages[i]->record_frames(recorder_->sink(), i, rs.image_width, rs.image_height);
   ring_ = &pipeline.enable_recording();
   quit_.store(false);
   thread_ = std::thread([this] { run(); });

@@ -1,6 +1,7 @@
 #include "pipeline/app/run_config.hpp"
 
 #include <cmath>
+#include <cstdlib>
 
 #include "calib/workspace_file.hpp"
 #include "hal/net/udp_socket.hpp"
@@ -19,6 +20,8 @@ const char* to_string(HandSource s) {
       return "scripted";
     case HandSource::video:
       return "video";
+    case HandSource::camera:
+      return "camera";
     case HandSource::none:
       return "none";
   }
@@ -36,6 +39,9 @@ const char* to_string(EndEffector e) {
       return "inspire_hand";
   }
   return "?";
+}
+const char* to_string(HandModel m) {
+  return m == HandModel::lite ? "lite" : "full";
 }
 const char* to_string(BackendKind b) {
   switch (b) {
@@ -89,6 +95,44 @@ Status read_exo_arm(const YamlMap& parent, const char* key, ExoArmSettings& a) {
         m.read("motion_csv", a.motion_csv)}) {
     if (!s) return s;
   }
+  return Status::ok();
+}
+
+// hand.<side>.size: "WIDTHxHEIGHT".
+Status read_camera_size(const YamlMap& m, HandInputSettings& in) {
+  std::string text;
+  if (!m.has("size")) return Status::ok();
+  if (Status s = m.read("size", text); !s) return s;
+  const std::size_t x = text.find_first_of("xX");
+  if (x != std::string::npos && x > 0 && x + 1 < text.size()) {
+    char* end = nullptr;
+    const long w = std::strtol(text.c_str(), &end, 10);
+    const char* h_text = text.c_str() + x + 1;
+    if (end == text.c_str() + x) {
+      const long h = std::strtol(h_text, &end, 10);
+      if (*end == '\0' && w >= 16 && w <= 4096 && h >= 16 && h <= 4096) {
+        in.width = static_cast<int>(w);
+        in.height = static_cast<int>(h);
+        return Status::ok();
+      }
+    }
+  }
+  return m.error("size", "'" + text + "': expected WIDTHxHEIGHT, each 16..4096 (e.g. 640x480)");
+}
+
+Status read_hand_input(const YamlMap& hand, const char* key, HandInputSettings& in) {
+  YamlMap m;
+  if (Status s = hand.map(key, m); !s) return s;
+  if (Status s = m.check_keys({"video", "device", "size", "fps", "format"}); !s) return s;
+  std::string format = in.format == camera::PixelFormat::Mjpeg ? "mjpeg" : "yuyv";
+  for (Status s :
+       {m.read("video", in.video), m.read("device", in.device), read_camera_size(m, in),
+        m.read("fps", in.fps, 1, 240), m.read_choice("format", format, {"yuyv", "mjpeg"})}) {
+    if (!s) return s;
+  }
+  if (m.has("video") && in.video.empty()) return m.error("video", "empty path");
+  if (m.has("device") && in.device.empty()) return m.error("device", "empty path");
+  in.format = format == "mjpeg" ? camera::PixelFormat::Mjpeg : camera::PixelFormat::Yuyv;
   return Status::ok();
 }
 
@@ -354,20 +398,41 @@ Status read_all(const YamlMap& root, RunConfig& c) {
 
   YamlMap hand;
   if (Status s = root.map("hand", hand); !s) return s;
-  if (Status s =
-          hand.check_keys({"source", "video", "model_dir", "stale_after_ms", "script_phase_s"});
+  if (Status s = hand.check_keys({"source", "video", "model_dir", "model", "threads",
+                                  "stale_after_ms", "script_phase_s", "left", "right"});
       !s)
     return s;
-  std::string hand_source = to_string(c.hand_source);
-  for (Status s : {hand.read_choice("source", hand_source, {"scripted", "video", "none"}),
-                   hand.read("video", c.video), hand.read("model_dir", c.model_dir),
+  std::string hand_source = to_string(c.hand_source), hand_model = to_string(c.hand_model);
+  for (Status s : {hand.read_choice("source", hand_source, {"scripted", "video", "camera", "none"}),
+                   hand.read("video", c.hand_input[1].video), hand.read("model_dir", c.model_dir),
+                   hand.read_choice("model", hand_model, {"full", "lite"}),
+                   hand.read("threads", c.hand_threads, 1, 16),
                    hand.read("stale_after_ms", c.hand_stale_after_ms, 1.0, 10000.0),
-                   hand.read("script_phase_s", c.script_phase_s, 0.1, 3600.0)}) {
+                   hand.read("script_phase_s", c.script_phase_s, 0.1, 3600.0),
+                   read_hand_input(hand, "left", c.hand_input[0]),
+                   read_hand_input(hand, "right", c.hand_input[1])}) {
     if (!s) return s;
   }
-  c.hand_source = hand_source == "video"  ? HandSource::video
-                  : hand_source == "none" ? HandSource::none
-                                          : HandSource::scripted;
+  if (hand.has("video")) {
+    YamlMap right;
+    (void)hand.map("right", right);
+    if (right.has("video"))
+      return hand.error("video", "give hand.video or hand.right.video, not both");
+  }
+  c.hand_source = hand_source == "video"    ? HandSource::video
+                  : hand_source == "camera" ? HandSource::camera
+                  : hand_source == "none"   ? HandSource::none
+                                            : HandSource::scripted;
+  c.hand_model = hand_model == "lite" ? HandModel::lite : HandModel::full;
+  if (c.hand_source == HandSource::video || c.hand_source == HandSource::camera) {
+    const bool video = c.hand_source == HandSource::video;
+    if (hand_input_of(c, 0) == nullptr && hand_input_of(c, 1) == nullptr) {
+      return hand.error("source", video ? "video needs a video: hand.video (the right arm's), "
+                                          "hand.right.video or hand.left.video"
+                                        : "camera needs a device: hand.right.device or "
+                                          "hand.left.device (e.g. /dev/video0)");
+    }
+  }
 
   if (Status s = read_mapping(root, c); !s) return s;
 
@@ -443,6 +508,25 @@ Status load_run_config(const std::string& file, RunConfig& out) {
   return Status::ok();
 }
 
+const HandInputSettings* hand_input_of(const RunConfig& c, int e) {
+  const auto has = [&c](const HandInputSettings& in) {
+    return c.hand_source == HandSource::video    ? !in.video.empty()
+           : c.hand_source == HandSource::camera ? !in.device.empty()
+                                                 : false;
+  };
+  if (e < 0 || e > 1 || !c.exo[e].enabled) return nullptr;
+  if (has(c.hand_input[e])) return &c.hand_input[e];
+  if (e == 0 && !c.exo[1].enabled && has(c.hand_input[1])) return &c.hand_input[1];
+  return nullptr;
+}
+
+std::string describe_hand_input(const RunConfig& c, const HandInputSettings& in) {
+  if (c.hand_source != HandSource::camera) return in.video;
+  return in.device + " " + std::to_string(in.width) + "x" + std::to_string(in.height) + "@" +
+         std::to_string(in.fps) + " " +
+         (in.format == camera::PixelFormat::Mjpeg ? "MJPEG" : "YUYV");
+}
+
 void apply_workspace_calibrations(const RunConfig& c, mapping::ModeMapper& mapper) {
   for (int e = 0; e < 2; ++e) {
     if (c.has_workspace[e]) mapper.use_workspace(static_cast<mapping::Side>(e), c.workspace[e]);
@@ -485,8 +569,17 @@ Status validate(const RunConfig& c) {
                            mapping::to_string(c.mapping.mode) + ", which is not enabled");
     }
   }
-  if (c.hand_source == HandSource::video && c.video.empty()) {
-    return Status::error("hand.video: required with hand.source video");
+  if (c.hand_source == HandSource::video && hand_input_of(c, 0) == nullptr &&
+      hand_input_of(c, 1) == nullptr) {
+    return Status::error(
+        "hand.video (or hand.right.video, hand.left.video): required with hand.source video");
+  }
+  if (c.hand_source == HandSource::camera && hand_input_of(c, 0) == nullptr &&
+      hand_input_of(c, 1) == nullptr) {
+    return Status::error("hand.right.device or hand.left.device: required with hand.source camera");
+  }
+  if (c.hand_threads < 1 || c.hand_threads > 16) {
+    return Status::error("hand.threads must be 1..16");
   }
   if (c.record.image_width < 8 ||
       c.record.image_width > static_cast<int>(recorder::kMaxImageWidth) ||

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "firmware_like/status.hpp"
+#include "hal/camera/frame.hpp"
 #include "pipeline/mapping/mapping_config.hpp"
 #include "pipeline/mapping/mode_mapper.hpp"
 #include "pipeline/mapping/workspace_calibration.hpp"
@@ -17,7 +18,9 @@
 namespace ace::app {
 
 enum class ExoSource { emulator, serial };
-enum class HandSource { scripted, video, none };
+enum class HandSource { scripted, video, camera, none };
+// The hand tracker's model pair (pipeline/hand/hand_tracker.hpp): full, or lite for slow CPUs.
+enum class HandModel { full, lite };
 // What a robot arm carries at its wrist.
 enum class EndEffector { none, gripper, ability_hand, inspire_hand };
 // sim: hal/sim kinematic robot; xarm_mock: xArm mock controllers in-process; the others speak
@@ -82,6 +85,17 @@ struct RobotArmSettings {
   H1ArmSettings h1;  // h1_can
 };
 
+// hand.<side>: the wrist camera on that exoskeleton arm. hand.source video reads `video`,
+// hand.source camera opens `device` (V4L2) in the requested mode (the HAL reports what it applied).
+struct HandInputSettings {
+  std::string video;   // a video file or an image folder
+  std::string device;  // /dev/videoN
+  int width = 640;
+  int height = 480;
+  int fps = 30;
+  camera::PixelFormat format = camera::PixelFormat::Yuyv;  // Yuyv or Mjpeg
+};
+
 // record: what `ace run --record` keeps of the camera (docs/recording.md). The frames the hand
 // tracker saw are scaled to this fixed size, so that every episode of a dataset has one shape
 // and the recorder's preallocated image slots (at most 640x480) hold them.
@@ -112,8 +126,10 @@ struct RunConfig {
 
   // Hands (one camera per exoskeleton arm).
   HandSource hand_source = HandSource::scripted;
-  std::string video;  // hand_source video: file or image folder
+  HandInputSettings hand_input[2];  // indexed by mapping::Side of the exoskeleton arm
   std::string model_dir = "build/models";
+  HandModel hand_model = HandModel::full;
+  int hand_threads = 1;                // inference threads per tracker
   double hand_stale_after_ms = 250.0;  // older keypoints count as "hand lost"
   double script_phase_s = 2.0;         // scripted: seconds per pose (open, pinch, fist)
 
@@ -144,6 +160,7 @@ struct RunConfig {
 const char* to_string(ExoSource s);
 const char* to_string(HandSource s);
 const char* to_string(EndEffector e);
+const char* to_string(HandModel m);
 const char* to_string(BackendKind b);
 
 // The simulated rig: xArm7 + Ability hands, normal mode, emulated exoskeleton, scripted hands,
@@ -156,6 +173,13 @@ Status parse_run_config(const std::string& text, const std::string& name, RunCon
 
 // Cross-key checks (also run by the loaders).
 Status validate(const RunConfig& config);
+
+// The input of exoskeleton arm `exo_side`'s hand stage under hand.source video or camera, or
+// null when that arm has no camera: hand.video / --video is the right arm's, or the left arm's
+// when the right exoskeleton arm is off and the left has none of its own.
+const HandInputSettings* hand_input_of(const RunConfig& config, int exo_side);
+// Describes one hand input for messages: the video path or "DEVICE WxH@FPS FORMAT".
+std::string describe_hand_input(const RunConfig& config, const HandInputSettings& input);
 
 // Hands each loaded workspace calibration to the mapper (after its configure()).
 void apply_workspace_calibrations(const RunConfig& config, mapping::ModeMapper& mapper);

@@ -89,7 +89,8 @@ TEST(RunConfig, CrossKeyRules) {
   STRCMP_CONTAINS("drives robot.left", error_of("robot:\n  left: {enabled: false}\n").c_str());
   STRCMP_CONTAINS("mapping: mapping key 'left.",
                   error_of("mapping:\n  left: {radius: 0.001}\n").c_str());
-  STRCMP_CONTAINS("hand.video: required", error_of("hand: {source: video}\n").c_str());
+  STRCMP_CONTAINS("key 'hand.source': video needs a video: hand.video",
+                  error_of("hand: {source: video}\n").c_str());
 }
 
 TEST(RunConfig, RecordKeysSetTheCameraFramesOfTheEpisodes) {

@@ -60,7 +60,7 @@ app::HandStageConfig video_hand() {
   h.name = "hand_right";
   h.source = app::HandSource::video;
   h.effector = app::EndEffector::ability_hand;
-  h.video = reference_video();
+  h.input.video = reference_video();
   h.model_dir = model_dir();
   h.tracked_side = hand::HandSide::kRight;
   return h;
@@ -92,8 +92,8 @@ TEST(VideoHand, MissingModelsNameTheFetchScript) {
 
 TEST(VideoHand, FramesLargerThanTheRingAreRefusedAtConfigure) {
   if (!video_run_possible("FramesLargerThanTheRingAreRefusedAtConfigure")) return;
-  app::VideoFeeder feeder;
-  app::VideoFeederConfig c;
+  app::FrameFeeder feeder;
+  app::FrameFeederConfig c;
   c.path = reference_video();
   c.max_width = 640;
   c.max_height = 480;
@@ -157,7 +157,7 @@ TEST(VideoHand, StageStepsPublishTheTrackedKeypointsRetargeted) {
     index_opening.push_back(m.payload.joints[static_cast<std::size_t>(index_joint)]);
   }
   stage.deactivate();
-  const app::VideoFeederCounters rc = stage.feeder()->counters();
+  const app::FrameFeederCounters rc = stage.feeder()->counters();
   stage.shutdown();
 
   LONGS_EQUAL(0, allocations);
@@ -184,7 +184,7 @@ TEST(VideoHand, FramesWithoutAHandPublishHandAbsent) {
     return;
   }
   app::HandStageConfig h = video_hand();
-  h.video = dir;
+  h.input.video = dir;
   app::HandChannel channel;
   auto telemetry = std::make_unique<app::LatencyTelemetry>();
   app::HandStage stage(h, channel, *telemetry);
@@ -225,7 +225,7 @@ TEST(VideoHand, RunDrivesTheRobotHandFromTheVideo) {
   c.mapping.ramp_cycles = 50;
   c.telemetry_file.clear();
   c.hand_source = app::HandSource::video;
-  c.video = reference_video();
+  c.hand_input[1].video = reference_video();
   c.model_dir = model_dir();
   auto p = std::make_unique<app::Pipeline>();
   const Status b = p->build(c);

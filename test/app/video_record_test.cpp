@@ -108,7 +108,7 @@ TEST(VideoRecord, TheStageOffersEachTrackedFrameScaledWithItsCaptureTime) {
   app::HandStageConfig h;
   h.name = "hand_right";
   h.source = app::HandSource::video;
-  h.video = reference_video();
+  h.input.video = reference_video();
   h.model_dir = model_dir();
   app::HandChannel channel;
   auto telemetry = std::make_unique<app::LatencyTelemetry>();
