@@ -114,6 +114,9 @@ class FrameFeeder {
   bool take_newest(FeedFrame& out) noexcept;
   // Any thread: a live camera is gone or silent (see above).
   bool camera_lost() const noexcept { return lost_now_.load(std::memory_order_relaxed); }
+  // Any thread: times the camera was lost since start(), so that an outage shorter than a
+  // vision cycle (one palm detection can take longer) is still seen.
+  std::uint64_t losses() const noexcept { return lost_.load(std::memory_order_relaxed); }
 
   FrameFeederCounters counters() const noexcept;
   bool live() const noexcept { return live_; }

@@ -61,6 +61,7 @@ Status HandStage::activate() {
   if (feeder_) {
     tracker_->reset();
     tracking_ = HandTrackingCounters{};
+    losses_seen_ = 0;
     if (Status s = feeder_->start(); !s) return s;
   }
   return Status::ok();
@@ -106,8 +107,11 @@ void HandStage::step(const CycleInfo& cycle) noexcept {
       feeder_->anchor(cycle.deadline + 2 * cycle.period - cycle.period / 3);
       started_ = true;
     }
+    // Lost now, or lost and back since the last cycle: either way this cycle shows it.
+    const std::uint64_t losses = feeder_->losses();
     if (config_.faults != nullptr)
-      config_.faults->set(AppFault::CameraLost, feeder_->camera_lost());
+      config_.faults->set(AppFault::CameraLost, feeder_->camera_lost() || losses != losses_seen_);
+    losses_seen_ = losses;
     step_tracked();
   } else {
     step_scripted(cycle);

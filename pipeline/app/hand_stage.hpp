@@ -111,6 +111,7 @@ class HandStage final : public Stage {
   SequenceCounter seq_;
   hand::HandPoints keypoints_{};
   std::unique_ptr<FrameFeeder> feeder_;
+  std::uint64_t losses_seen_ = 0;
   std::unique_ptr<hand::HandTracker> tracker_;
   hand::HandResult result_;
   HandTrackingCounters tracking_;
