@@ -67,6 +67,8 @@ class CameraSource {
   virtual Status configure(const CameraConfig& config) = 0;
   virtual Status start() = 0;
   virtual void stop() noexcept = 0;
+  // Any result but Frame empties `frame`: a view kept from an earlier call may point into a
+  // buffer that a lost device has since unmapped, so it must not survive a failed call.
   virtual CaptureResult poll(Frame& frame) noexcept = 0;
   // Blocks until a frame arrives or CLOCK_MONOTONIC reaches `deadline`.
   virtual CaptureResult wait(Frame& frame, Nanos deadline) noexcept = 0;

@@ -49,12 +49,17 @@ void CameraStage::step(const CycleInfo& cycle) noexcept {
   // Drain what is ready and keep the newest: bounded by the buffers the source holds.
   const int polls = options_.drain ? 32 : 1;
   for (int i = 0; i < polls; ++i) {
-    r = source_.poll(raw_);
+    Frame next;
+    r = source_.poll(next);
     if (r != CaptureResult::Frame) break;
     if (got) ++status_.skipped;
+    raw_ = next;
     got = true;
   }
   const bool lost = r == CaptureResult::Disconnected;
+  // A lost device takes its buffers with it, the one an earlier poll of this step handed out
+  // included: that frame is gone, not merely old.
+  if (lost) got = false;
   if (lost && !was_lost_) ++status_.lost_events;
   was_lost_ = lost;
   set_fault(CameraFault::Lost, lost);

@@ -159,6 +159,12 @@ void FileSource::stop() noexcept {
 }
 
 CaptureResult FileSource::poll(Frame& frame) noexcept {
+  const CaptureResult r = poll_frame(frame);
+  if (r != CaptureResult::Frame) frame = {};
+  return r;
+}
+
+CaptureResult FileSource::poll_frame(Frame& frame) noexcept {
   Impl& m = *impl_;
   if (!m.streaming) return CaptureResult::NotStreaming;
   Nanos now = monotonic_now();
@@ -206,7 +212,7 @@ CaptureResult FileSource::poll(Frame& frame) noexcept {
 CaptureResult FileSource::wait(Frame& frame, Nanos deadline) noexcept {
   Impl& m = *impl_;
   for (;;) {
-    const CaptureResult r = poll(frame);
+    const CaptureResult r = poll(frame);  // empties `frame` unless it is one
     if (r != CaptureResult::None) return r;
     const Nanos due = m.start_time + static_cast<Nanos>(m.sequence) * m.period;
     if (monotonic_now() >= deadline) return CaptureResult::None;
@@ -241,10 +247,12 @@ Status FileSource::start() {
   return Status::error("file source: not built in (no OpenCV)");
 }
 void FileSource::stop() noexcept {}
-CaptureResult FileSource::poll(Frame&) noexcept {
+CaptureResult FileSource::poll(Frame& frame) noexcept {
+  frame = {};
   return CaptureResult::NotStreaming;
 }
-CaptureResult FileSource::wait(Frame&, Nanos) noexcept {
+CaptureResult FileSource::wait(Frame& frame, Nanos) noexcept {
+  frame = {};
   return CaptureResult::NotStreaming;
 }
 long FileSource::frame_count() const noexcept {

@@ -37,6 +37,8 @@ class FileSource final : public CameraSource {
   double native_period() const noexcept;
 
  private:
+  CaptureResult poll_frame(Frame& frame) noexcept;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
   Negotiated negotiated_;

@@ -443,7 +443,9 @@ CaptureResult V4l2Camera::dequeue(Frame& frame, int timeout_ms) noexcept {
 }
 
 CaptureResult V4l2Camera::poll(Frame& frame) noexcept {
-  return dequeue(frame, 0);
+  const CaptureResult r = dequeue(frame, 0);
+  if (r != CaptureResult::Frame) frame = {};
+  return r;
 }
 
 CaptureResult V4l2Camera::wait(Frame& frame, Nanos deadline) noexcept {
@@ -452,6 +454,7 @@ CaptureResult V4l2Camera::wait(Frame& frame, Nanos deadline) noexcept {
     const int timeout_ms =
         left <= 0 ? 0 : static_cast<int>((left + kNanosPerMilli - 1) / kNanosPerMilli);
     const CaptureResult r = dequeue(frame, timeout_ms);
+    if (r != CaptureResult::Frame) frame = {};
     // EAGAIN after a wake-up (another reader, spurious) retries until the deadline.
     if (r != CaptureResult::None || left <= 0) return r;
     if (lost_) return CaptureResult::Disconnected;

@@ -94,7 +94,14 @@ TEST(FileSourceVideo, PlaysEveryFrameWithRisingTimestamps) {
   }
   CHECK_TRUE(r == CaptureResult::EndOfStream);
   CHECK_EQUAL(621L, frames);
+  // The end empties the view: nothing may read the last frame's buffer through it.
   CHECK_TRUE(src.poll(f) == CaptureResult::EndOfStream);
+  CHECK_TRUE(f.data == nullptr);
+  CHECK_EQUAL(0, f.width);
+  src.stop();
+  f.data = reinterpret_cast<const std::uint8_t*>(&src);
+  CHECK_TRUE(src.wait(f, ace::monotonic_now()) == CaptureResult::NotStreaming);
+  CHECK_TRUE(f.data == nullptr);
 }
 
 TEST(FileSourceVideo, ResizesToTheRequestedSizeAndRestartsOnStart) {

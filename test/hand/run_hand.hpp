@@ -8,8 +8,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -38,10 +40,18 @@ struct HandChild {
   HandRun finish() {
     HandRun run;
     int status = 0;
-    const bool waited = pid > 0 && ::waitpid(pid, &status, 0) == pid;
+    pid_t got = -1;
+    do {
+      got = pid > 0 ? ::waitpid(pid, &status, 0) : -1;
+    } while (pid > 0 && got < 0 && errno == EINTR);  // a signal here is no end of the child
+    const bool waited = pid > 0 && got == pid;
+    const int wait_errno = errno;
     if (waited && WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
     pid = -1;
     run.output = output_so_far();
+    if (!waited) {
+      run.output += "\n[waitpid failed: " + std::string(std::strerror(wait_errno)) + "]\n";
+    }
     if (waited && WIFSIGNALED(status)) {
       run.output += "\n[the command died on signal " + std::to_string(WTERMSIG(status)) + "]\n";
     }

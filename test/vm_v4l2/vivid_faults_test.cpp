@@ -106,6 +106,8 @@ TEST(VividFaults, SimulatedUnplugIsReportedAndTheCameraReconnects) {
   CHECK_TRUE_TEXT(err.empty(), err.c_str());
   CHECK_TRUE(poll_until(cam, CaptureResult::Disconnected, 3 * kNanosPerSecond, f) ==
              CaptureResult::Disconnected);
+  // The buffers are unmapped with the lost device: the view of the last frame is emptied.
+  CHECK_TRUE(f.data == nullptr);
   CHECK_TRUE(cam.last_error() == CameraError::DeviceLost ||
              cam.last_error() == CameraError::ReopenFailed);
   STRCMP_EQUAL("device lost (unplugged or driver gone)", to_string(CameraError::DeviceLost));
