@@ -231,6 +231,13 @@ TEST(CmdHand, BadSourcesAndOptionsAreClearErrors) {
 }
 
 TEST(CmdHand, CtrlCStopsARunAndItStillReports) {
+#if defined(__SANITIZE_THREAD__)
+  // TSan holds an asynchronous signal back until the thread enters one of its interceptors;
+  // the forked command's tracking loop (allocation-free, in uninstrumented XNNPACK and FFmpeg)
+  // enters none, so SIGINT is seen only at the video's end. Release and ASan run this test.
+  return ace::hand::test::skip_because("CmdHand.CtrlCStopsARunAndItStillReports",
+                                       "TSan defers the signal to the video's end");
+#endif
   const std::string video = video_for("CmdHand.CtrlCStopsARunAndItStillReports");
   if (video.empty()) return;
   const std::string csv = dir + "/interrupted.csv";
