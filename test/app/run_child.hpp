@@ -3,6 +3,11 @@
 // child's stdin and stdout), so that tests can type keys, send signals and read the output.
 // The child runs the pipeline's threads: call it with CppUTest's leak-counting new/delete
 // turned off (MemoryLeakWarningPlugin::saveAndDisableNewDeleteOverloads in the group's setup).
+// The child executes the build's own `ace` binary (`<variant>/bin/ace`, beside the suite's
+// `<variant>/test/`; `make test` builds it first), so it starts as a clean process: a fork that
+// went on running in the test process would inherit whatever threads earlier tests left (thread
+// pools of OpenCV, gRPC), which TSan refuses and which no real run has. Without the binary, and
+// under qemu-user (whose exec would lose the emulator's sysroot), the command runs in the fork.
 
 #include <fcntl.h>
 #include <poll.h>
@@ -14,6 +19,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <thread>
 #include <vector>
@@ -28,6 +34,7 @@ class RunChild {
   // words: the arguments after "ace run".
   // False when the child could not be created.
   bool start(std::vector<std::string> words, bool pty) {
+    const std::string binary = own_ace_binary();
     std::fflush(stdout);
     std::fflush(stderr);
     if (pty) {
@@ -53,6 +60,12 @@ class RunChild {
       std::vector<char*> argv;
       for (auto& w : all) argv.push_back(w.data());
       argv.push_back(nullptr);
+      if (!binary.empty()) {
+        // As before the exec, the child's leaks are not judged: the command ends with the
+        // process, and the renderer's JIT keeps allocations no suppression can name.
+        setenv("ASAN_OPTIONS", "detect_leaks=0", 0);
+        execv(binary.c_str(), argv.data());  // returns only on failure
+      }
       const int rc = ace::cmd::run(static_cast<int>(all.size()), argv.data(), 2);
       std::fflush(stdout);
       std::fflush(stderr);
@@ -60,6 +73,25 @@ class RunChild {
     }
     fcntl(fd_, F_SETFL, fcntl(fd_, F_GETFL) | O_NONBLOCK);
     return true;
+  }
+
+  // The `ace` binary of the variant this suite belongs to, or "" (see the note at the top).
+  static std::string own_ace_binary() {
+#if defined(__aarch64__)
+    return {};
+#else
+    char self[4096];
+    const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+    if (n <= 0) return {};
+    std::string path(self, static_cast<std::size_t>(n));
+    for (int up = 0; up < 2; ++up) {  // <variant>/test/<suite> -> <variant>
+      const std::size_t slash = path.rfind('/');
+      if (slash == std::string::npos) return {};
+      path.resize(slash);
+    }
+    path += "/bin/ace";
+    return access(path.c_str(), X_OK) == 0 ? path : std::string{};
+#endif
   }
 
   ~RunChild() {
@@ -79,8 +111,12 @@ class RunChild {
     }
     return true;
   }
-  void type(char c) { (void)!::write(fd_, &c, 1); }
-  void signal(int sig) { kill(pid_, sig); }
+  void type(char c) {
+    (void)!::write(fd_, &c, 1);
+  }
+  void signal(int sig) {
+    kill(pid_, sig);
+  }
 
   // Waits for the exit (reading output meanwhile); the exit code, or 128 + signal, or -1.
   int wait_exit(double seconds) {
@@ -100,8 +136,12 @@ class RunChild {
   }
 
   // The terminal's settings as the child left them (pty only).
-  bool terminal(termios& t) const { return tcgetattr(fd_, &t) == 0; }
-  const std::string& output() const { return output_; }
+  bool terminal(termios& t) const {
+    return tcgetattr(fd_, &t) == 0;
+  }
+  const std::string& output() const {
+    return output_;
+  }
 
  private:
   void pump(int timeout_ms) {
