@@ -11,9 +11,9 @@
 #include "pipeline/recorder/h5_lock.hpp"
 
 #if __has_include(<hdf5.h>)
+#include "hal/camera/jpeg_header.hpp"
 #include "pipeline/recorder/h5_attributes.hpp"
 #include "pipeline/recorder/h5_handle.hpp"
-#include "pipeline/recorder/jpeg_header.hpp"
 #define ACE_RECORDER_HDF5 1
 #endif
 
@@ -176,10 +176,14 @@ void check_jpeg_rows(hid_t file, const std::string& path, ImageSummary& img, Epi
     for (hsize_t i = 0; i < count[0] && bad.empty(); ++i) {
       const auto* bytes = static_cast<const std::uint8_t*>(rows[i].p);
       img.bytes += rows[i].len;
-      int w = 0, h = 0;
+      // The camera HAL's header walk: it reads the markers only, so any build can check.
+      camera::JpegInfo info;
+      const camera::JpegCheck check = camera::parse_jpeg_header(bytes, rows[i].len, info);
+      const int w = info.width, h = info.height;
       const std::string frame = path + ": frame " + std::to_string(first + i);
-      if (!jpeg_frame_size(bytes, rows[i].len, w, h))
-        bad = frame + " is not a JPEG (" + std::to_string(rows[i].len) + " bytes)";
+      if (check != camera::JpegCheck::Ok)
+        bad = frame + " is not a JPEG (" + std::to_string(rows[i].len) +
+              " bytes: " + camera::to_string(check) + ")";
       else if (static_cast<std::uint64_t>(w) != img.width ||
                static_cast<std::uint64_t>(h) != img.height)
         bad = frame + " is " + std::to_string(w) + "x" + std::to_string(h) + ", the dataset says " +

@@ -22,7 +22,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       (info.components != 1 && info.components != 3) || info.precision != 8) {
     std::abort();
   }
-  if (info.width * info.height > 256 * 256 || !MjpegDecoder::available()) return 0;
+  if (static_cast<long>(info.width) * info.height > 256 * 256 || !MjpegDecoder::available()) {
+    return 0;
+  }
   MjpegDecoder decoder;
   if (!decoder.open(info.width, info.height)) return 0;
   std::vector<std::uint8_t> out(static_cast<std::size_t>(info.width) * info.height * 3);

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "hal/camera/jpeg_header.hpp"
 #include "pipeline/recorder/episode_inspect.hpp"
 #include "pipeline/recorder/jpeg_codec.hpp"
-#include "pipeline/recorder/jpeg_header.hpp"
 #include "pipeline/recorder/recorder.hpp"
 #include "test/recorder/temp_dir.hpp"
 
@@ -107,13 +107,16 @@ TEST(InspectImages, RawFramesReportTheirCountSizeAndBytes) {
 TEST(InspectImages, TheJpegHeaderGivesTheEncodedSize) {
   std::vector<std::uint8_t> rgb(48 * 20 * 3, 77), jpeg;
   CHECK_TRUE(encode_jpeg(rgb.data(), 48, 20, 90, jpeg).is_ok());
-  int w = 0, h = 0;
-  CHECK_TRUE(jpeg_frame_size(jpeg.data(), jpeg.size(), w, h));
-  CHECK_EQUAL(48, w);
-  CHECK_EQUAL(20, h);
-  CHECK_FALSE(jpeg_frame_size(jpeg.data(), 10, w, h));  // cut before the frame header
-  CHECK_FALSE(jpeg_frame_size(rgb.data(), rgb.size(), w, h));
-  CHECK_FALSE(jpeg_frame_size(nullptr, 0, w, h));
+  using ace::camera::JpegCheck;
+  using ace::camera::parse_jpeg_header;
+  ace::camera::JpegInfo info;
+  CHECK_TRUE(parse_jpeg_header(jpeg.data(), jpeg.size(), info) == JpegCheck::Ok);
+  CHECK_EQUAL(48, info.width);
+  CHECK_EQUAL(20, info.height);
+  // Cut before the frame header, not a JPEG at all, nothing.
+  CHECK_FALSE(parse_jpeg_header(jpeg.data(), 10, info) == JpegCheck::Ok);
+  CHECK_FALSE(parse_jpeg_header(rgb.data(), rgb.size(), info) == JpegCheck::Ok);
+  CHECK_FALSE(parse_jpeg_header(nullptr, 0, info) == JpegCheck::Ok);
 }
 
 TEST(InspectImages, JpegFramesReportTheirSizeAndEveryRowIsChecked) {
@@ -132,7 +135,7 @@ TEST(InspectImages, JpegFramesReportTheirSizeAndEveryRowIsChecked) {
 
   set_row(path, "/observations/images/wrist", 35, {1, 2, 3, 4, 5});
   CHECK_TRUE(inspect_episode(path, r).is_ok());
-  CHECK_TRUE(has_image_error(r, "/observations/images/wrist: frame 35 is not a JPEG (5 bytes)"));
+  CHECK_TRUE(has_image_error(r, "/observations/images/wrist: frame 35 is not a JPEG (5 bytes: "));
 
   set_int_attribute(path, "/observations/images/wrist", "width", 100);
   CHECK_TRUE(inspect_episode(path, r).is_ok());
