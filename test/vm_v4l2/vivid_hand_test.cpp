@@ -10,8 +10,8 @@
 #include <iterator>
 #include <string>
 
-#include "pipeline/hand/interpreter.hpp"
 #include "test/hand/run_hand.hpp"
+#include "test/vm_v4l2/hand_models.hpp"
 #include "test/vm_v4l2/vivid_util.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -19,24 +19,6 @@
 using ace::hand::test::HandRun;
 
 namespace {
-
-std::string model_dir() {
-  const char* v = std::getenv("ACE_MODEL_DIR");
-  return v != nullptr && *v != '\0' ? v : "build/models";
-}
-
-// True when the models and the inference backend are here; otherwise prints why not.
-bool tracker_possible(const char* test) {
-  std::string why;
-  if (!std::ifstream(model_dir() + "/palm_detection_lite.tflite").good()) {
-    why = "no hand models in " + model_dir() + " (scripts/fetch-models)";
-  } else if (!ace::hand::Interpreter::backend_available()) {
-    why = "this build has no XNNPACK backend";
-  }
-  if (why.empty()) return true;
-  UT_PRINT((std::string("SKIPPED ") + test + ": " + why).c_str());
-  return false;
-}
 
 std::string tmp_path(const char* name) {
   const char* tmp = std::getenv("TMPDIR");
@@ -55,12 +37,12 @@ int count_lines(const std::string& path) {
 TEST_GROUP(VividHand){};
 
 TEST(VividHand, TracksEveryFrameOfTheTestPatternAndFindsNoHand) {
-  if (!tracker_possible("VividHand.TracksEveryFrameOfTheTestPattern")) return;
+  if (!ace::vm_test::hand_tracker_possible("VividHand.TracksEveryFrameOfTheTestPattern")) return;
   const std::string node = ace::camera::test::vivid_capture_node();
   const std::string csv = tmp_path("vivid_hand.csv");
   const HandRun run = ace::hand::test::run_hand(
       {"--source", node, "--size", "320x180", "--fps", "25", "--frames", "3", "--model", "lite",
-       "--models", model_dir(), "--out", csv, "--show"},
+       "--models", ace::vm_test::hand_model_dir(), "--out", csv, "--show"},
       {{"DISPLAY", ""}, {"WAYLAND_DISPLAY", ""}, {"QT_QPA_PLATFORM", ""}});
   CHECK_EQUAL_TEXT(0, run.exit_code, run.output.c_str());
   CHECK_TRUE_TEXT(run.has("applied: " + node + ": YUYV 320x180, 1/25 s per frame (25 fps)"),
@@ -77,10 +59,11 @@ TEST(VividHand, TracksEveryFrameOfTheTestPatternAndFindsNoHand) {
 }
 
 TEST(VividHand, AnUnpluggedCameraEndsTheRunWithAMessage) {
-  if (!tracker_possible("VividHand.AnUnpluggedCameraEndsTheRun")) return;
+  if (!ace::vm_test::hand_tracker_possible("VividHand.AnUnpluggedCameraEndsTheRun")) return;
   const std::string node = ace::camera::test::vivid_capture_node();
-  ace::hand::test::HandChild child = ace::hand::test::start_hand(
-      {"--source", node, "--size", "320x180", "--model", "lite", "--models", model_dir()});
+  ace::hand::test::HandChild child =
+      ace::hand::test::start_hand({"--source", node, "--size", "320x180", "--model", "lite",
+                                   "--models", ace::vm_test::hand_model_dir()});
   CHECK_TRUE(child.pid > 0);
   CHECK_TRUE_TEXT(ace::hand::test::wait_for_output(child, "tracking: Ctrl-C stops", 60000),
                   child.output_so_far().c_str());
@@ -96,12 +79,12 @@ TEST(VividHand, AnUnpluggedCameraEndsTheRunWithAMessage) {
 }
 
 TEST(VividHand, CtrlCStopsTheCameraRunAndItReports) {
-  if (!tracker_possible("VividHand.CtrlCStopsTheCameraRun")) return;
+  if (!ace::vm_test::hand_tracker_possible("VividHand.CtrlCStopsTheCameraRun")) return;
   const std::string node = ace::camera::test::vivid_capture_node();
   const std::string csv = tmp_path("vivid_hand_stop.csv");
   ace::hand::test::HandChild child =
       ace::hand::test::start_hand({"--source", node, "--size", "320x180", "--model", "lite",
-                                   "--models", model_dir(), "--out", csv});
+                                   "--models", ace::vm_test::hand_model_dir(), "--out", csv});
   CHECK_TRUE(child.pid > 0);
   CHECK_TRUE_TEXT(ace::hand::test::wait_for_output(child, "tracking: Ctrl-C stops", 60000),
                   child.output_so_far().c_str());

@@ -14,7 +14,7 @@
 #include <string>
 
 #include "pipeline/app/pipeline.hpp"
-#include "pipeline/hand/interpreter.hpp"
+#include "test/vm_v4l2/hand_models.hpp"
 #include "test/vm_v4l2/vivid_util.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -24,24 +24,6 @@
 using namespace ace;
 
 namespace {
-
-std::string run_model_dir() {
-  const char* v = std::getenv("ACE_MODEL_DIR");
-  return v != nullptr && *v != '\0' ? v : "build/models";
-}
-
-// True when the models and the inference backend are here; otherwise prints why not.
-bool run_possible(const char* test) {
-  std::string why;
-  if (!std::ifstream(run_model_dir() + "/palm_detection_lite.tflite").good()) {
-    why = "no hand models in " + run_model_dir() + " (scripts/fetch-models)";
-  } else if (!hand::Interpreter::backend_available()) {
-    why = "this build has no XNNPACK backend";
-  }
-  if (why.empty()) return true;
-  UT_PRINT((std::string("SKIPPED ") + test + ": " + why).c_str());
-  return false;
-}
 
 // The exoskeleton emulator talks over a pseudo-terminal; the test VM's init mounts no devpts, so
 // the test does (as root in the guest; it stays for the rest of the boot, harmlessly).
@@ -65,7 +47,7 @@ app::RunConfig vivid_run_config(const std::string& node) {
   c.telemetry_file.clear();
   c.hand_source = app::HandSource::camera;
   c.hand_model = app::HandModel::lite;
-  c.model_dir = run_model_dir();
+  c.model_dir = ace::vm_test::hand_model_dir();
   app::HandInputSettings& in = c.hand_input[1];
   in.device = node;
   in.width = 320;
@@ -84,6 +66,18 @@ bool wait_until(F done, int timeout_ms) {
   return done();
 }
 
+// The pipeline of vivid_run_config() on vivid's capture node, built and started.
+std::unique_ptr<app::Pipeline> started_pipeline() {
+  const std::string pty = ensure_ptys();
+  CHECK_TRUE_TEXT(pty.empty(), pty.c_str());
+  auto p = std::make_unique<app::Pipeline>();
+  Status s = p->build(vivid_run_config(camera::test::vivid_capture_node()));
+  CHECK_TRUE_TEXT(s.is_ok(), s.message().c_str());
+  s = p->start();
+  CHECK_TRUE_TEXT(s.is_ok(), s.message().c_str());
+  return p;
+}
+
 }  // namespace
 
 TEST_GROUP(VividRun){
@@ -98,16 +92,9 @@ void teardown() override {
 ;
 
 TEST(VividRun, TheCameraFeedsTheHandStageAndTheLoopsAllocateNothing) {
-  if (!run_possible("VividRun.TheCameraFeedsTheHandStage")) return;
-  const std::string pty = ensure_ptys();
-  CHECK_TRUE_TEXT(pty.empty(), pty.c_str());
-  const std::string node = camera::test::vivid_capture_node();
-  auto p = std::make_unique<app::Pipeline>();
-  Status s = p->build(vivid_run_config(node));
-  CHECK_TRUE_TEXT(s.is_ok(), s.message().c_str());
+  if (!ace::vm_test::hand_tracker_possible("VividRun.TheCameraFeedsTheHandStage")) return;
+  const std::unique_ptr<app::Pipeline> p = started_pipeline();
   CHECK(p->hand_stage(0) == nullptr);  // no device for the left arm
-  s = p->start();
-  CHECK_TRUE_TEXT(s.is_ok(), s.message().c_str());
   const app::HandStage& hand = *p->hand_stage(1);
   STRCMP_CONTAINS("YUYV 320x180, 25 fps", hand.feeder()->description().c_str());
   // A few tracked frames (palm detection takes long in the emulated guest), within a bound.
@@ -127,15 +114,9 @@ TEST(VividRun, TheCameraFeedsTheHandStageAndTheLoopsAllocateNothing) {
 }
 
 TEST(VividRun, AnUnpluggedCameraRaisesCameraLostAndCaptureResumes) {
-  if (!run_possible("VividRun.AnUnpluggedCameraRaisesCameraLost")) return;
-  const std::string pty = ensure_ptys();
-  CHECK_TRUE_TEXT(pty.empty(), pty.c_str());
+  if (!ace::vm_test::hand_tracker_possible("VividRun.AnUnpluggedCameraRaisesCameraLost")) return;
+  const std::unique_ptr<app::Pipeline> p = started_pipeline();
   const std::string node = camera::test::vivid_capture_node();
-  auto p = std::make_unique<app::Pipeline>();
-  Status s = p->build(vivid_run_config(node));
-  CHECK_TRUE_TEXT(s.is_ok(), s.message().c_str());
-  s = p->start();
-  CHECK_TRUE_TEXT(s.is_ok(), s.message().c_str());
   const app::FrameFeeder& feeder = *p->hand_stage(1)->feeder();
   CHECK(wait_until([&] { return feeder.counters().offered >= 5; }, 20000));
   // vivid's "Disconnect" button: every call fails until the feeder (the node's only user)
