@@ -24,8 +24,10 @@ constexpr const char* kWorkspaceFormat = "ace-rt/workspace-calibration/1";
 constexpr double kMaxWorkspaceM = 10.0;
 constexpr double kMaxWorkspaceRad = 12.5664;
 
+// `bounded`: the plausibility bound applies (measured data); the derived offset is only
+// compared with what the data give, and may lie beyond it when the wrist range sits far off.
 Status read_vector(const YAML::Node& root, const std::string& path, const char* key,
-                   Eigen::Vector3d& out) {
+                   Eigen::Vector3d& out, bool bounded = true) {
   const YAML::Node n = root[key];
   if (!n) return Status::error(path + ": missing key '" + key + "' ([x, y, z])");
   if (!n.IsSequence() || n.size() != 3) {
@@ -36,7 +38,7 @@ Status read_vector(const YAML::Node& root, const std::string& path, const char* 
     return Status::error(key_location(path, n, key) + " must be finite numbers");
   const bool angles = std::string(key).rfind("rotation", 0) == 0;
   const double bound = angles ? kMaxWorkspaceRad : kMaxWorkspaceM;
-  if (out.cwiseAbs().maxCoeff() > bound) {
+  if (bounded && out.cwiseAbs().maxCoeff() > bound) {
     return Status::error(key_location(path, n, key) + " must lie within [-" +
                          std::to_string(bound).substr(0, 7) + ", " +
                          std::to_string(bound).substr(0, 7) + (angles ? "] rad" : "] m"));
@@ -120,7 +122,7 @@ Status parse_workspace_calibration(const std::string& text, const std::string& p
     }
     if (root["offset"]) {
       Eigen::Vector3d offset;
-      if (Status s = read_vector(root, path, "offset", offset); !s) return s;
+      if (Status s = read_vector(root, path, "offset", offset, false); !s) return s;
       if (!((offset - c.mapping.offset).cwiseAbs().maxCoeff() <= 1e-6)) {
         return Status::error(key_location(path, root["offset"], "offset") +
                              " disagrees with the extents and robot sphere (Algorithm 1 gives " +

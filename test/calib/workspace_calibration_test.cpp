@@ -225,6 +225,25 @@ TEST(WorkspaceCalibration, FileRoundTripAndHandWorkedAlgorithmOne) {
   CHECK_TRUE((back.mapping.target_center - c.robot_center).norm() < 1e-12);
 }
 
+TEST(WorkspaceCalibration, AnOffsetBeyondTenMetresStillRoundTrips) {
+  // Found by workspace_file_fuzz: the derived offset was held to the 10 m bound of measured
+  // positions, so a file the writer made was refused on reading. A z range of [-5.1, 0.4] with
+  // y the narrowest axis (half-extent 0.14) and robot radius 0.751 gives scale 0.751 / 0.14 and
+  // offset z = 0.3 + (0.751 / 0.14) * 2.35 = 12.906...: beyond 10 m, and correct.
+  WorkspaceCalibration c;
+  c.arm = "right";
+  c.position_min = Eigen::Vector3d(-0.2, -0.03, -5.1);
+  c.position_max = Eigen::Vector3d(0.3, 0.25, 0.4);
+  c.robot_center = Eigen::Vector3d(0.4, 0.0, 0.3);
+  c.robot_radius = 0.751;
+  CHECK_TRUE(compute_mapping(c).is_ok());
+  DOUBLES_EQUAL(0.3 + 0.751 / 0.14 * 2.35, c.mapping.offset.z(), 1e-9);
+  WorkspaceCalibration back;
+  const Status s = parse_workspace_calibration(format_workspace_calibration(c), "ws.yaml", back);
+  CHECK_TEXT(s.is_ok(), s.message().c_str());
+  CHECK_TRUE((back.mapping.offset - c.mapping.offset).norm() < 1e-9);
+}
+
 TEST(WorkspaceCalibration, FileErrorsNameTheLineAndKey) {
   WorkspaceCalibration c;
   c.arm = "right";
