@@ -19,6 +19,7 @@
 #include "app/run/pipeline.hpp"
 #include "app/run/record_bridge.hpp"
 #include "app/run/render_bridge.hpp"
+#include "app/run/ros_bridge.hpp"
 #include "app/run/run_config.hpp"
 #include "app/run/run_control.hpp"
 #include "app/run/terminal_keys.hpp"
@@ -29,6 +30,7 @@
 #include "firmware_like/report.hpp"
 #include "firmware_like/stop_signal.hpp"
 #include "pipeline/grpc/server.hpp"
+#include "pipeline/ros2/ros_names.hpp"
 #include "pipeline/web/web_server.hpp"
 
 namespace ace::cmd {
@@ -215,6 +217,15 @@ constexpr cli::Option kOptions[] = {
      "allow --web on a non-loopback address (needs --web-token; the page must present it)",
      nullptr},
     {"web-token", "TOKEN", "with --web: a token every console request must carry", nullptr},
+    {"ros2", nullptr,
+     "publish the run's state on ROS 2 topics and take an e-stop from <namespace>/estop "
+     "(docs/ros2.md; overrides ros2.enabled)",
+     nullptr},
+    {"ros2-domain", "N", "with --ros2: the DDS domain (ROS_DOMAIN_ID; overrides ros2.domain)",
+     nullptr},
+    {"ros2-namespace", "NS", "with --ros2: the topics' namespace (overrides ros2.namespace)",
+     nullptr},
+    {"ros2-loopback", nullptr, "with --ros2: this machine only (overrides ros2.loopback)", nullptr},
     {"no-keys", nullptr, "do not read keys from the terminal", nullptr},
     {"render", "DIR",
      "write offscreen frames of the robot arms (the state each robot stage measures) to "
@@ -287,6 +298,33 @@ Status parse_grpc_limits(const cli::Args& args, grpc_stream::ServerOptions& o) {
     return Status::error("--grpc-streams must be in 1..1000");
   }
   o.max_streams = static_cast<int>(streams);
+  return Status::ok();
+}
+
+// --ros2 and its companions override the configuration's ros2 section.
+Status apply_ros2_options(const cli::Args& args, app::Ros2Settings& r) {
+  const bool any =
+      args.has("ros2-domain") || args.has("ros2-namespace") || args.has("ros2-loopback");
+  if (args.has("ros2")) r.enabled = true;
+  if (any && !r.enabled) {
+    return Status::error(
+        "--ros2-domain, --ros2-namespace and --ros2-loopback go with --ros2 (or "
+        "ros2.enabled in the configuration)");
+  }
+  if (args.has("ros2-domain")) {
+    long domain = 0;
+    if (!args.get_int("ros2-domain", domain) || domain < 0 || domain > 232) {
+      return Status::error("--ros2-domain must be a DDS domain 0..232");
+    }
+    r.domain = static_cast<int>(domain);
+  }
+  if (args.has("ros2-namespace")) {
+    r.ros_namespace = args.get("ros2-namespace");
+    if (Status s = ros2::check_namespace(r.ros_namespace); !s) {
+      return Status::error("--ros2-namespace: " + s.message());
+    }
+  }
+  if (args.has("ros2-loopback")) r.loopback = true;
   return Status::ok();
 }
 
@@ -450,6 +488,7 @@ int run(int argc, char** argv, int first) {
       return fail(s.message(), 2);
     if (Status s = parse_grpc_limits(args, grpc_options); !s) return fail(s.message(), 2);
   }
+  if (Status s = apply_ros2_options(args, config.ros2); !s) return fail(s.message(), 2);
   app::Pipeline pipeline;
   if (Status s = pipeline.build(config); !s) return fail(s.message(), 1);
   app::RecordBridge recording;
@@ -474,6 +513,10 @@ int run(int argc, char** argv, int first) {
   if (args.has("grpc")) tap.stream = &stream_channel;
   if (tap.sink != nullptr || tap.stream != nullptr) {
     if (Status s = pipeline.enable_tap(tap); !s) return fail(s.message(), 1);
+  }
+  app::RosBridge ros(pipeline);
+  if (config.ros2.enabled) {
+    if (Status s = ros.open(); !s) return fail(s.message(), 1);
   }
   app::RunControl control(pipeline, &recording);
   grpc_stream::StreamServer server;
@@ -502,6 +545,17 @@ int run(int argc, char** argv, int first) {
                 server.address().c_str());
   }
   if (web_server.running()) std::printf("ace run: console on %s\n", web_server.url().c_str());
+  if (ros.active()) {
+    if (Status s = ros.start(); !s) {
+      pipeline.stop();
+      return fail(s.message(), 1);
+    }
+    const std::string estop = ros2::ros_topic(config.ros2.ros_namespace, "estop");
+    std::printf("ace run: ROS 2 topics under %s on DDS domain %d%s, e-stop %s\n",
+                config.ros2.ros_namespace.c_str(), config.ros2.domain,
+                config.ros2.loopback ? " (this machine only)" : "",
+                config.ros2.estop ? estop.c_str() : "off");
+  }
   if (args.has("no-gesture")) {
     pipeline.request_start();
   } else if (config.hand_source == app::HandSource::video ||
@@ -547,6 +601,7 @@ int run(int argc, char** argv, int first) {
   keys.stop();
   web_server.stop();
   server.stop();
+  ros.stop();
   pipeline.stop();
   (void)render.stop();  // a frame that could not be written is in its summary line
   bool recording_failed = false;
@@ -592,6 +647,7 @@ int run(int argc, char** argv, int first) {
   std::printf("\n");
   pipeline.print_summary(stdout);
   if (render.active()) render.print_summary(stdout);
+  if (ros.active()) ros.print_summary(stdout);
   bool telemetry_failed = false;
   if (!config.telemetry_file.empty()) {
     if (Status s = pipeline.write_telemetry(config.telemetry_file, ran); !s) {

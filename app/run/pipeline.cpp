@@ -1,5 +1,7 @@
 #include "app/run/pipeline.hpp"
 
+#include "app/run/joint_names.hpp"
+
 #include <unistd.h>
 
 #include <cmath>
@@ -258,6 +260,20 @@ Status Pipeline::enable_tap(const TapOutputs& outputs) {
   if (tap_) return Status::error("tap: already enabled");
   tap_ = std::make_unique<TapStage>(*motion_, outputs);
   return control_->add(*tap_);
+}
+
+Status Pipeline::enable_ros_tap(ros2::RosFrameChannel& channel, std::uint64_t every) {
+  if (!built_ || started_) return Status::error("ros2 tap: after build(), before start()");
+  if (ros_tap_) return Status::error("ros2 tap: already enabled");
+  RosTapInputs in;
+  in.motion = motion_.get();
+  for (int r = 0; r < 2; ++r) {
+    in.robots[static_cast<std::size_t>(r)] = robots_[static_cast<std::size_t>(r)].get();
+    in.hand_measured[static_cast<std::size_t>(r)] = hand_measured(config_, r);
+  }
+  for (int e = 0; e < 2; ++e) in.exo[static_cast<std::size_t>(e)] = config_.exo[e].enabled;
+  ros_tap_ = std::make_unique<RosTapStage>(in, channel, every);
+  return control_->add(*ros_tap_);
 }
 
 void Pipeline::set_record_status(const char* text) noexcept {

@@ -24,6 +24,7 @@
 #include "app/run/messages.hpp"
 #include "app/run/motion_stage.hpp"
 #include "app/run/robot_stage.hpp"
+#include "app/run/ros_tap_stage.hpp"
 #include "app/run/run_config.hpp"
 #include "app/run/tap_stage.hpp"
 #include "firmware_like/executive.hpp"
@@ -54,6 +55,9 @@ class Pipeline {
   // For the recorder's exoskeleton and hand streams and the gRPC stream: adds the TapStage as
   // the control loop's last stage. Once, after build(), before start().
   Status enable_tap(const TapOutputs& outputs);
+  // For the ROS 2 topics: adds the RosTapStage, which writes `channel` every `every` control
+  // cycles. Once, after build(), before start().
+  Status enable_ros_tap(ros2::RosFrameChannel& channel, std::uint64_t every);
   // What the live status line shows about recording (keys included); same thread as
   // format_status(). Empty: "off".
   void set_record_status(const char* text) noexcept;
@@ -132,6 +136,7 @@ class Pipeline {
   std::unique_ptr<MotionStage> motion_;
   std::array<std::unique_ptr<RobotStage>, 2> robots_;
   std::unique_ptr<TapStage> tap_;
+  std::unique_ptr<RosTapStage> ros_tap_;
   std::array<char, 160> record_status_{};
   std::unique_ptr<Loop> control_;
   std::array<std::unique_ptr<Loop>, 2> vision_;  // [1]: the vision loop ([0] unused for now)

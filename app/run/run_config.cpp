@@ -15,6 +15,7 @@
 #include "hal/net/udp_socket.hpp"
 #include "pipeline/mapping/mode_mapper.hpp"
 #include "pipeline/recorder/records.hpp"
+#include "pipeline/ros2/ros_names.hpp"
 
 namespace ace::app {
 
@@ -227,6 +228,27 @@ Status read_h1_dds(const YamlMap& robot, H1DdsSettings& h) {
   return Status::ok();
 }
 
+Status read_ros2(const YamlMap& root, Ros2Settings& r) {
+  YamlMap m;
+  if (Status s = root.map("ros2", m); !s) return s;
+  if (Status s = m.check_keys({"enabled", "namespace", "domain", "interface", "loopback", "rate_hz",
+                               "diagnostics_hz", "estop"});
+      !s)
+    return s;
+  for (Status s :
+       {m.read("enabled", r.enabled), m.read("namespace", r.ros_namespace),
+        m.read("domain", r.domain, 0, 232), m.read("interface", r.interface),
+        m.read("loopback", r.loopback), m.read("rate_hz", r.rate_hz, 1.0, 1000.0),
+        m.read("diagnostics_hz", r.diagnostics_hz, 0.1, 100.0), m.read("estop", r.estop)}) {
+    if (!s) return s;
+  }
+  if (Status s = ros2::check_namespace(r.ros_namespace); !s) {
+    return m.error("namespace", s.message());
+  }
+  if (r.diagnostics_hz > r.rate_hz) return m.error("diagnostics_hz", "must not exceed rate_hz");
+  return Status::ok();
+}
+
 Status read_b1z1(const YamlMap& robot, B1Z1Settings& b) {
   YamlMap m;
   if (Status s = robot.map("b1z1", m); !s) return s;
@@ -433,7 +455,7 @@ Status check_backend_keys(const YamlMap& robot, const RunConfig& c) {
 
 Status read_all(const YamlMap& root, RunConfig& c) {
   if (Status s = root.check_keys(
-          {"platform", "loops", "exo", "hand", "mapping", "robot", "record", "telemetry"});
+          {"platform", "loops", "exo", "hand", "mapping", "robot", "record", "ros2", "telemetry"});
       !s)
     return s;
   if (Status s = root.read("platform", c.platform); !s) return s;
@@ -566,6 +588,8 @@ Status read_all(const YamlMap& root, RunConfig& c) {
                    record.read("jpeg_quality", c.record.jpeg_quality, 0, 100)}) {
     if (!s) return s;
   }
+
+  if (Status s = read_ros2(root, c.ros2); !s) return s;
 
   YamlMap telemetry;
   if (Status s = root.map("telemetry", telemetry); !s) return s;

@@ -140,6 +140,18 @@ struct RecordSettings {
   int jpeg_quality = 90;  // 1..100: one JPEG per frame on the writer thread; 0: raw frames
 };
 
+// ros2: the run's state on standard ROS 2 topics over DDS (pipeline/ros2, docs/ros2.md).
+struct Ros2Settings {
+  bool enabled = false;
+  std::string ros_namespace = "/ace";  // key "namespace"
+  int domain = 0;                      // ROS_DOMAIN_ID of the graph that should see it
+  std::string interface;               // network interface name or address ("": Cyclone's choice)
+  bool loopback = false;               // this machine only
+  double rate_hz = 100.0;              // joint states, poses, keypoints, tf
+  double diagnostics_hz = 2.0;
+  bool estop = true;  // subscribe to <namespace>/estop (std_msgs/Bool true: e-stop)
+};
+
 struct RunConfig {
   std::string source = "built-in simulated rig";
   std::string platform = "xarm7_ability";
@@ -194,6 +206,7 @@ struct RunConfig {
   H1DdsSettings h1_dds;     // h1_dds
 
   RecordSettings record;
+  Ros2Settings ros2;
 
   std::string telemetry_file = "build/ace-run-latency.txt";
 };

@@ -31,6 +31,13 @@ enum class TypeId : std::uint8_t {
   GoMotorStates,  // unitree_go::msg::dds_::MotorStates_ (Inspire hand state)
   HgLowCmd,       // unitree_hg::msg::dds_::LowCmd_
   HgLowState,     // unitree_hg::msg::dds_::LowState_
+  // ROS 2 standard messages (hal/dds/ros2_types.hpp)
+  RosBool,             // std_msgs::msg::dds_::Bool_
+  RosJointState,       // sensor_msgs::msg::dds_::JointState_
+  RosPoseStamped,      // geometry_msgs::msg::dds_::PoseStamped_
+  RosPoseArray,        // geometry_msgs::msg::dds_::PoseArray_
+  RosTFMessage,        // tf2_msgs::msg::dds_::TFMessage_
+  RosDiagnosticArray,  // diagnostic_msgs::msg::dds_::DiagnosticArray_
 };
 // The registered DDS type name, exactly as peers compare it.
 const char* type_name(TypeId type) noexcept;

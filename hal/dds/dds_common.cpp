@@ -20,6 +20,18 @@ const char* type_name(TypeId type) noexcept {
       return "unitree_hg::msg::dds_::LowCmd_";
     case TypeId::HgLowState:
       return "unitree_hg::msg::dds_::LowState_";
+    case TypeId::RosBool:
+      return "std_msgs::msg::dds_::Bool_";
+    case TypeId::RosJointState:
+      return "sensor_msgs::msg::dds_::JointState_";
+    case TypeId::RosPoseStamped:
+      return "geometry_msgs::msg::dds_::PoseStamped_";
+    case TypeId::RosPoseArray:
+      return "geometry_msgs::msg::dds_::PoseArray_";
+    case TypeId::RosTFMessage:
+      return "tf2_msgs::msg::dds_::TFMessage_";
+    case TypeId::RosDiagnosticArray:
+      return "diagnostic_msgs::msg::dds_::DiagnosticArray_";
   }
   return "?";
 }

@@ -18,9 +18,12 @@
 #include <mutex>
 #include <thread>
 
+#include "hal/dds/cdr_size.hpp"
 #include "hal/dds/dds.hpp"
+#include "hal/dds/idl/ros2_msgs.h"
 #include "hal/dds/idl/unitree_go.h"
 #include "hal/dds/idl/unitree_hg.h"
+#include "hal/dds/ros2_types.hpp"
 #include "hal/dds/unitree_types.hpp"
 
 namespace ace::dds {
@@ -59,6 +62,28 @@ ACE_SAME_LAYOUT(hg::LowCmd, unitree_hg_msg_dds__LowCmd_, crc);
 ACE_SAME_LAYOUT(hg::LowState, unitree_hg_msg_dds__LowState_, tick);
 ACE_SAME_LAYOUT(hg::LowState, unitree_hg_msg_dds__LowState_, motor_state);
 ACE_SAME_LAYOUT(hg::LowState, unitree_hg_msg_dds__LowState_, crc);
+static_assert(sizeof(ros::Bool) == sizeof(std_msgs_msg_dds__Bool_));
+static_assert(sizeof(ros::JointState) == sizeof(sensor_msgs_msg_dds__JointState_));
+static_assert(sizeof(ros::PoseStamped) == sizeof(geometry_msgs_msg_dds__PoseStamped_));
+static_assert(sizeof(ros::PoseArray) == sizeof(geometry_msgs_msg_dds__PoseArray_));
+static_assert(sizeof(ros::TransformStamped) == sizeof(geometry_msgs_msg_dds__TransformStamped_));
+static_assert(sizeof(ros::TFMessage) == sizeof(tf2_msgs_msg_dds__TFMessage_));
+static_assert(sizeof(ros::KeyValue) == sizeof(diagnostic_msgs_msg_dds__KeyValue_));
+static_assert(sizeof(ros::DiagnosticStatus) == sizeof(diagnostic_msgs_msg_dds__DiagnosticStatus_));
+static_assert(sizeof(ros::DiagnosticArray) == sizeof(diagnostic_msgs_msg_dds__DiagnosticArray_));
+ACE_SAME_LAYOUT(ros::JointState, sensor_msgs_msg_dds__JointState_, name);
+ACE_SAME_LAYOUT(ros::JointState, sensor_msgs_msg_dds__JointState_, position);
+ACE_SAME_LAYOUT(ros::JointState, sensor_msgs_msg_dds__JointState_, effort);
+ACE_SAME_LAYOUT(ros::PoseStamped, geometry_msgs_msg_dds__PoseStamped_, pose);
+ACE_SAME_LAYOUT(ros::PoseArray, geometry_msgs_msg_dds__PoseArray_, poses);
+ACE_SAME_LAYOUT(ros::TransformStamped, geometry_msgs_msg_dds__TransformStamped_, child_frame_id);
+ACE_SAME_LAYOUT(ros::TransformStamped, geometry_msgs_msg_dds__TransformStamped_, transform);
+ACE_SAME_LAYOUT(ros::DiagnosticStatus, diagnostic_msgs_msg_dds__DiagnosticStatus_, name);
+ACE_SAME_LAYOUT(ros::DiagnosticStatus, diagnostic_msgs_msg_dds__DiagnosticStatus_, hardware_id);
+ACE_SAME_LAYOUT(ros::DiagnosticStatus, diagnostic_msgs_msg_dds__DiagnosticStatus_, values);
+ACE_SAME_LAYOUT(ros::DiagnosticArray, diagnostic_msgs_msg_dds__DiagnosticArray_, status);
+static_assert(offsetof(ros::Sequence<char*>, buffer) == offsetof(dds_sequence_string, _buffer));
+static_assert(offsetof(ros::Sequence<char*>, release) == offsetof(dds_sequence_string, _release));
 #undef ACE_SAME_LAYOUT
 
 namespace {
@@ -77,6 +102,18 @@ const dds_topic_descriptor_t* descriptor(TypeId type) noexcept {
       return &unitree_hg_msg_dds__LowCmd__desc;
     case TypeId::HgLowState:
       return &unitree_hg_msg_dds__LowState__desc;
+    case TypeId::RosBool:
+      return &std_msgs_msg_dds__Bool__desc;
+    case TypeId::RosJointState:
+      return &sensor_msgs_msg_dds__JointState__desc;
+    case TypeId::RosPoseStamped:
+      return &geometry_msgs_msg_dds__PoseStamped__desc;
+    case TypeId::RosPoseArray:
+      return &geometry_msgs_msg_dds__PoseArray__desc;
+    case TypeId::RosTFMessage:
+      return &tf2_msgs_msg_dds__TFMessage__desc;
+    case TypeId::RosDiagnosticArray:
+      return &diagnostic_msgs_msg_dds__DiagnosticArray__desc;
   }
   return nullptr;
 }
@@ -93,9 +130,11 @@ std::size_t sequence_element_size(TypeId type) noexcept {
 }
 
 // An upper bound of a sample's XCDR1 payload without serialising it (Cyclone's own
-// get_serialized_size serialises into a fresh buffer): these types align to at most 4 bytes, so
-// no member takes more room in CDR than in the C struct.
+// get_serialized_size serialises into a fresh buffer): the Unitree types align to at most 4
+// bytes, so no member takes more room in CDR than in the C struct; the ROS types' strings and
+// sequences are counted exactly (hal/dds/cdr_size.hpp).
 std::size_t cdr_bound(TypeId type, const void* sample) noexcept {
+  if (const std::size_t exact = cdr_size(type, sample); exact > 0) return exact;
   switch (type) {
     case TypeId::GoMotorCmds:
       return 4 + static_cast<const go::MotorCmds*>(sample)->cmds.length * sizeof(go::MotorCmd);
