@@ -55,5 +55,28 @@ ifeq ($(CROSS),)
 	$(Q)$(CXX) -std=c++17 -O1 -w -I$(FASTDDS_GEN) $^ -lfastrtps -lfastcdr -pthread -o $@
     $(OUT)/test/dds_interop: | $(OUT)/peers/fastdds_h1_peer $(OUT)/bin/ace
     .SECONDARY: $(FASTDDS_SRCS)
+
+    # The ROS 2 peer (test/fixtures/fastdds/ros_peer.cpp): a ROS 2 subscriber and publisher of
+    # ace-rt's ROS topics as rmw_fastrtps would be, built from the standard messages' IDL. Its
+    # own source compiles with the project's warnings; fastddsgen's output without them.
+    FASTDDS_ROS_GEN := $(GEN)/fastdds_ros
+    FASTDDS_ROS_SRCS := $(FASTDDS_ROS_GEN)/ros2_msgs.cxx $(FASTDDS_ROS_GEN)/ros2_msgsPubSubTypes.cxx
+    FASTDDS_ROS_OBJS := $(FASTDDS_ROS_SRCS:.cxx=.o)
+    $(FASTDDS_ROS_GEN)/ros2_msgs.cxx $(FASTDDS_ROS_GEN)/ros2_msgs.h \
+    $(FASTDDS_ROS_GEN)/ros2_msgsPubSubTypes.cxx $(FASTDDS_ROS_GEN)/ros2_msgsPubSubTypes.h &: \
+        hal/dds/idl/ros2_msgs.idl
+	@mkdir -p $(FASTDDS_ROS_GEN)
+	@echo "  FASTDDSGEN $<"
+	$(Q)$(FASTDDSGEN) -d $(FASTDDS_ROS_GEN) -replace $< >/dev/null
+    $(FASTDDS_ROS_GEN)/%.o: $(FASTDDS_ROS_GEN)/%.cxx $(FASTDDS_ROS_GEN)/ros2_msgsPubSubTypes.h
+	@echo "  CXX   $<"
+	$(Q)$(CXX) -std=c++17 -O1 -w -I$(FASTDDS_ROS_GEN) -c $< -o $@
+    $(OUT)/peers/fastdds_ros_peer: test/fixtures/fastdds/ros_peer.cpp $(FASTDDS_ROS_OBJS)
+	@mkdir -p $(dir $@)
+	@echo "  LINK  $@"
+	$(Q)$(CXX) -std=c++17 -O1 -Wall -Wextra -Wshadow -Werror -isystem $(FASTDDS_ROS_GEN) $^ \
+	  -lfastrtps -lfastcdr -pthread -o $@
+    $(OUT)/test/dds_interop: | $(OUT)/peers/fastdds_ros_peer
+    .SECONDARY: $(FASTDDS_ROS_SRCS) $(FASTDDS_ROS_OBJS)
   endif
 endif
