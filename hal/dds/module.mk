@@ -61,14 +61,15 @@ ifeq ($(CROSS),)
     # own source compiles with the project's warnings; fastddsgen's output without them.
     FASTDDS_ROS_GEN := $(GEN)/fastdds_ros
     FASTDDS_ROS_SRCS := $(FASTDDS_ROS_GEN)/ros2_msgs.cxx $(FASTDDS_ROS_GEN)/ros2_msgsPubSubTypes.cxx
-    FASTDDS_ROS_OBJS := $(FASTDDS_ROS_SRCS:.cxx=.o)
+    FASTDDS_ROS_OBJS := $(patsubst $(FASTDDS_ROS_GEN)/%.cxx,$(OUT)/peers/fastdds_ros/%.o,$(FASTDDS_ROS_SRCS))
     $(FASTDDS_ROS_GEN)/ros2_msgs.cxx $(FASTDDS_ROS_GEN)/ros2_msgs.h \
     $(FASTDDS_ROS_GEN)/ros2_msgsPubSubTypes.cxx $(FASTDDS_ROS_GEN)/ros2_msgsPubSubTypes.h &: \
         hal/dds/idl/ros2_msgs.idl
 	@mkdir -p $(FASTDDS_ROS_GEN)
 	@echo "  FASTDDSGEN $<"
 	$(Q)$(FASTDDSGEN) -d $(FASTDDS_ROS_GEN) -replace $< >/dev/null
-    $(FASTDDS_ROS_GEN)/%.o: $(FASTDDS_ROS_GEN)/%.cxx $(FASTDDS_ROS_GEN)/ros2_msgsPubSubTypes.h
+    $(OUT)/peers/fastdds_ros/%.o: $(FASTDDS_ROS_GEN)/%.cxx $(FASTDDS_ROS_GEN)/ros2_msgsPubSubTypes.h
+	@mkdir -p $(dir $@)
 	@echo "  CXX   $<"
 	$(Q)$(CXX) -std=c++17 -O1 -w -I$(FASTDDS_ROS_GEN) -c $< -o $@
     $(OUT)/peers/fastdds_ros_peer: test/fixtures/fastdds/ros_peer.cpp $(FASTDDS_ROS_OBJS)
