@@ -36,3 +36,10 @@ robot:
     # Unitree's arm_sdk example: kp 60, kd 1.5; mode 0x01 (1) for the arm joints.
     left: {kp: [60, 60, 60, 60], kd: [1.5, 1.5, 1.5, 1.5], mode: [1, 1, 1, 1]}
     right: {kp: [60, 60, 60, 60], kd: [1.5, 1.5, 1.5, 1.5], mode: [1, 1, 1, 1]}
+# The run's state on ROS 2 topics (docs/ros2.md). A domain other than the robot's keeps the lab's
+# ROS graph away from rt/lowcmd and rt/arm_sdk; on the robot's domain, ros2.interface must be
+# robot.h1_dds's.
+ros2:
+  enabled: false
+  namespace: /ace
+  domain: 7

@@ -648,6 +648,15 @@ void apply_workspace_calibrations(const RunConfig& c, mapping::ModeMapper& mappe
 
 Status validate(const RunConfig& c) {
   if (Status s = mapping::validate(c.mapping); !s) return s;
+  // One process holds one configuration per DDS domain: the ROS 2 topics on the robot's domain
+  // share its network settings.
+  if (c.ros2.enabled && c.backend == BackendKind::h1_dds && c.ros2.domain == c.h1_dds.domain &&
+      (c.ros2.interface != c.h1_dds.interface || c.ros2.loopback != c.h1_dds.loopback)) {
+    return Status::error(
+        "ros2.domain is robot.h1_dds.domain (" + std::to_string(c.ros2.domain) +
+        ") but ros2.interface/loopback differ from robot.h1_dds's: one domain has one network "
+        "set-up per process; give ros2 the same ones, or (better, docs/ros2.md) another domain");
+  }
   int robot_arms = 0;
   for (int s = 0; s < 2; ++s) {
     const char* side = s == 0 ? "left" : "right";

@@ -159,6 +159,10 @@ class Reader {
   }
   std::uint32_t matched() const noexcept;
   bool wait_matched(std::uint32_t count, Nanos timeout) const noexcept;
+  // Blocks until a sample is waiting to be taken or `timeout` passed (true: one is). For far
+  // ends and benchmarks that answer each sample at once; never on a control loop, which takes
+  // at its own rate.
+  bool wait_for_data(Nanos timeout) noexcept;
   // When the last valid sample was taken (0: never), and how many arrived in total.
   Nanos last_sample_at() const noexcept { return last_sample_at_; }
   std::uint64_t samples() const noexcept { return samples_; }
@@ -172,6 +176,7 @@ class Reader {
  private:
   std::int32_t topic_ = 0;
   std::int32_t handle_ = 0;
+  std::int32_t waitset_ = 0;  // made by the first wait_for_data
   int max_batch_ = 1;
   void* local_readers_ = nullptr;
   std::vector<void*> buffers_;

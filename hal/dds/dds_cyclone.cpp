@@ -460,7 +460,21 @@ Status Reader::open(Participant& participant, const char* topic, TypeId type, co
   return Status::ok();
 }
 
+bool Reader::wait_for_data(Nanos timeout) noexcept {
+  if (handle_ <= 0) return false;
+  if (waitset_ <= 0) {
+    waitset_ = dds_create_waitset(DDS_CYCLONEDDS_HANDLE);
+    const dds_entity_t condition = dds_create_readcondition(handle_, DDS_ANY_STATE);
+    if (waitset_ <= 0 || condition <= 0 || dds_waitset_attach(waitset_, condition, 0) < 0) {
+      return false;
+    }
+  }
+  return dds_waitset_wait(waitset_, nullptr, 0, timeout) > 0;
+}
+
 void Reader::close() noexcept {
+  if (waitset_ > 0) (void)dds_delete(waitset_);
+  waitset_ = 0;
   if (handle_ > 0) {
     (void)dds_delete(handle_);
     static_cast<std::atomic<int>*>(local_readers_)->fetch_sub(1, std::memory_order_acq_rel);

@@ -39,6 +39,9 @@ Status Reader::open(Participant&, const char*, TypeId, const Qos&, int) {
   return missing();
 }
 void Reader::close() noexcept {}
+bool Reader::wait_for_data(Nanos) noexcept {
+  return false;
+}
 int Reader::take(void*, std::size_t, Nanos) noexcept {
   return -1;
 }

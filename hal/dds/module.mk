@@ -78,6 +78,7 @@ ifeq ($(CROSS),)
 	$(Q)$(CXX) -std=c++17 -O1 -Wall -Wextra -Wshadow -Werror -isystem $(FASTDDS_ROS_GEN) $^ \
 	  -lfastrtps -lfastcdr -pthread -o $@
     $(OUT)/test/dds_interop: | $(OUT)/peers/fastdds_ros_peer
+    $(OUT)/bench/bench_ros2_topics: | $(OUT)/peers/fastdds_ros_peer
     .SECONDARY: $(FASTDDS_ROS_SRCS) $(FASTDDS_ROS_OBJS)
   endif
 endif

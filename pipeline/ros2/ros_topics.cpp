@@ -19,9 +19,16 @@ Nanos realtime_minus_monotonic() noexcept {
          (static_cast<Nanos>(real.tv_nsec) - static_cast<Nanos>(mono.tv_nsec));
 }
 
-// rclcpp's default profile (RELIABLE, VOLATILE, KEEP_LAST 10) matches every default ROS
-// subscriber and, being RELIABLE, best-effort ones too. A reader that stops acknowledging can
-// hold a reliable write up to max_blocking; on this thread that costs a late sample, not the loop.
+// RELIABLE and VOLATILE, as rclcpp's default profile: it matches every default ROS subscriber
+// (RELIABLE readers, and best-effort ones too), and durability VOLATILE is what they request.
+// History is not matched between endpoints, and the writers keep only the newest sample: a
+// reliable writer holds every unacknowledged sample of its history, so a deeper one (rclcpp's 10,
+// tf2's 100) holds a backlog of stale states at 100 Hz, more than the writer's preallocated
+// samples, and then allocates; a subscriber wants the newest state, not a queue of old ones. A
+// reader that stops acknowledging can hold a write up to max_blocking: on this thread that costs
+// a late sample, never the control loop.
+constexpr int kDepth = 1;
+
 dds::Qos ros_writer_qos(int depth) noexcept {
   return {dds::Reliability::Reliable, dds::Durability::Volatile, depth, 5 * kNanosPerMilli};
 }
@@ -68,11 +75,11 @@ Status RosTopics::open(const RosTopicsConfig& config, RosFrameChannel& frames,
     const std::string prefix = std::string("robot/") + kSide[r] + "/";
     for (Status s :
          {open_writer(a.joint_states, ros_topic(ns, prefix + "joint_states"),
-                      dds::TypeId::RosJointState, 10, &a.measured.message()),
+                      dds::TypeId::RosJointState, kDepth, &a.measured.message()),
           open_writer(a.joint_commands, ros_topic(ns, prefix + "joint_commands"),
-                      dds::TypeId::RosJointState, 10, &a.commanded.message()),
+                      dds::TypeId::RosJointState, kDepth, &a.commanded.message()),
           open_writer(a.target_pose, ros_topic(ns, prefix + "target_pose"),
-                      dds::TypeId::RosPoseStamped, 10, &a.target.fill(zero, RosPose{}))}) {
+                      dds::TypeId::RosPoseStamped, kDepth, &a.target.fill(zero, RosPose{}))}) {
       if (!s) return std::move(s).context("ros2");
     }
     a.tf_slot = tf_.add(base, frame_id(ns, std::string("robot_") + kSide[r] + "_target"));
@@ -84,10 +91,11 @@ Status RosTopics::open(const RosTopicsConfig& config, RosFrameChannel& frames,
     x.keypoints.configure(frame_id(ns, std::string("exo_") + kSide[e] + "_hand"));
     const std::string prefix = std::string("exo/") + kSide[e] + "/";
     const std::array<std::array<float, 3>, 21> none{};
-    for (Status s : {open_writer(x.wrist_pose, ros_topic(ns, prefix + "wrist_pose"),
-                                 dds::TypeId::RosPoseStamped, 10, &x.wrist.fill(zero, RosPose{})),
-                     open_writer(x.hand_keypoints, ros_topic(ns, prefix + "hand_keypoints"),
-                                 dds::TypeId::RosPoseArray, 10, &x.keypoints.fill(zero, none))}) {
+    for (Status s :
+         {open_writer(x.wrist_pose, ros_topic(ns, prefix + "wrist_pose"),
+                      dds::TypeId::RosPoseStamped, kDepth, &x.wrist.fill(zero, RosPose{})),
+          open_writer(x.hand_keypoints, ros_topic(ns, prefix + "hand_keypoints"),
+                      dds::TypeId::RosPoseArray, kDepth, &x.keypoints.fill(zero, none))}) {
       if (!s) return std::move(s).context("ros2");
     }
     x.tf_slot =
@@ -98,9 +106,10 @@ Status RosTopics::open(const RosTopicsConfig& config, RosFrameChannel& frames,
   tf_.begin();
   for (std::size_t s = 0; s < tf_.slots(); ++s) tf_.put(s, zero, RosPose{});
   diagnostics_.fill_largest();
-  for (Status s : {open_writer(tf_writer_, "/tf", dds::TypeId::RosTFMessage, 100, &tf_.message()),
-                   open_writer(diagnostics_writer_, "/diagnostics", dds::TypeId::RosDiagnosticArray,
-                               10, &diagnostics_.message())}) {
+  for (Status s :
+       {open_writer(tf_writer_, "/tf", dds::TypeId::RosTFMessage, kDepth, &tf_.message()),
+        open_writer(diagnostics_writer_, "/diagnostics", dds::TypeId::RosDiagnosticArray, kDepth,
+                    &diagnostics_.message())}) {
     if (!s) return std::move(s).context("ros2");
   }
   diagnostics_.begin(zero);

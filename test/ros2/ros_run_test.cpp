@@ -97,6 +97,9 @@ TEST(RosRun, ConfigurationSectionIsCheckedKeyByKey) {
       {"ros2: {domain: 300}\n", "domain"},
       {"ros2: {rate_hz: 100, diagnostics_hz: 200}\n", "diagnostics_hz"},
       {"ros2: {topics: all}\n", "topics"},
+      {"robot: {backend: h1_dds, left: {end_effector: inspire_hand}, right: {end_effector: "
+       "inspire_hand}, h1_dds: {interface: eth0}}\nros2: {enabled: true}\n",
+       "one domain has one network set-up per process"},
   };
   for (const auto& b : bad) {
     app::RunConfig d = app::default_run_config();

@@ -34,4 +34,7 @@ robot:
     host: 192.168.1.211
     control_port: 502
     report_port: 30003
+# The run's state on ROS 2 topics and an e-stop topic (docs/ros2.md); `ace run --ros2` turns
+# them on without editing this file.
+ros2: {enabled: false, namespace: /ace, domain: 0}
 telemetry: {file: build/ace-run-latency.txt}
