@@ -6,6 +6,7 @@
 
 #include "app/cli/cli.hpp"
 #include "pipeline/lerobot/lerobot_export.hpp"
+#include "pipeline/recorder/metadata_text.hpp"
 
 namespace ace::cmd {
 
@@ -57,6 +58,7 @@ int episode_export(int argc, char** argv, int first) {
   if (Status s = args.get_int("fps", fps); !s) return fail(s.message(), 2);
   o.fps = static_cast<int>(fps);
   o.task = args.get("task");
+  if (Status s = recorder::check_metadata_text(o.task, "--task"); !s) return fail(s.message(), 2);
   o.codec = args.get("codec");
   if (!o.codec.empty() && o.codec != "av1" && o.codec != "h264")
     return fail("--codec must be av1 or h264", 2);

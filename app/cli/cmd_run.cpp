@@ -30,6 +30,7 @@
 #include "firmware_like/report.hpp"
 #include "firmware_like/stop_signal.hpp"
 #include "pipeline/grpc/server.hpp"
+#include "pipeline/recorder/metadata_text.hpp"
 #include "pipeline/ros2/ros_names.hpp"
 #include "pipeline/web/web_server.hpp"
 
@@ -498,6 +499,10 @@ int run(int argc, char** argv, int first) {
     ro.folder = args.get("record");
     ro.task = args.get("task");
     ro.operator_name = args.get("operator");
+    for (const auto& [text, what] :
+         {std::pair{&ro.task, "--task"}, std::pair{&ro.operator_name, "--operator"}}) {
+      if (Status s = recorder::check_metadata_text(*text, what); !s) return fail(s.message(), 2);
+    }
     ro.config_hash = app::config_hash(config, args.has("config") ? args.get("config") : "");
     ro.no_images = args.has("no-images");
     if (Status s = recording.start(pipeline, ro, tap); !s) return fail(s.message(), 1);

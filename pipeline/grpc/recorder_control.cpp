@@ -1,5 +1,7 @@
 #include "pipeline/grpc/recorder_control.hpp"
 
+#include "pipeline/recorder/metadata_text.hpp"
+
 #include <utility>
 
 namespace ace::grpc_stream {
@@ -40,6 +42,12 @@ ControlStatus RecorderControl::status() {
 }
 
 Status RecorderControl::start_episode(const std::string& task, const std::string& operator_name) {
+  // Refused whole, before anything is queued: an episode never starts under a name other than
+  // the one asked for.
+  if (Status s = recorder::check_metadata_text(task, "start episode: the task name"); !s) return s;
+  if (Status s = recorder::check_metadata_text(operator_name, "start episode: the operator name");
+      !s)
+    return s;
   if (!task.empty()) (void)set_task(task);
   if (!operator_name.empty()) episodes_.set_operator(operator_name);
   episodes_.start();
@@ -83,6 +91,7 @@ Status RecorderControl::start_tracking() {
 
 Status RecorderControl::set_task(const std::string& task) {
   if (task.empty()) return Status::error("set task: the task name is empty");
+  if (Status s = recorder::check_metadata_text(task, "set task: the task name"); !s) return s;
   episodes_.set_task(task);
   std::lock_guard lock(task_mutex_);
   task_ = task;

@@ -202,6 +202,41 @@ TEST(ControlWithoutHandler, RequestsAreRefusedAndStatusSaysWhy) {
 
 TEST_GROUP(RecorderOverGrpc){};
 
+TEST(RecorderOverGrpc, ATaskThatIsNotPlainTextIsRefusedAndNothingStarts) {
+  // Found by grpc_control_fuzz: "st\0\0\0" was accepted and the episode's task read "st".
+  char pattern[] = "/tmp/ace-grpc-XXXXXX";
+  const char* dir = mkdtemp(pattern);
+  CHECK_TRUE(dir != nullptr);
+  {
+    ace::recorder::Recorder recorder;
+    ace::recorder::SessionConfig session;
+    session.folder = dir;
+    ace::recorder::EpisodeControl episodes(recorder, session);
+    RecorderControl control(episodes);
+    HandStreamChannel channel;
+    StreamServer server;
+    ServerOptions o;
+    o.port = 0;
+    CHECK_TRUE(server.start(o, channel, &control).is_ok());
+    auto stub = control_stub(server);
+    pb::StartRequest start;
+    start.set_task(std::string("st\0\0\0", 5));
+    const pb::Reply r =
+        call([&](auto* c, auto& q, auto* rep) { return stub->StartEpisode(c, q, rep); }, start);
+    CHECK_FALSE(r.accepted());
+    CHECK_TEXT(r.message().find("control character") != std::string::npos, r.message().c_str());
+    pb::TaskRequest task;
+    task.set_task("line\nbreak");
+    CHECK_FALSE(call([&](auto* c, auto& q, auto* rep) { return stub->SetTask(c, q, rep); }, task)
+                    .accepted());
+    episodes.wait_idle();
+    const pb::StatusReply s = get_status(*stub);
+    CHECK_EQUAL(pb::IDLE, s.state());
+    CHECK_EQUAL(0u, s.episodes_recorded());
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(RecorderOverGrpc, AnEpisodeStartedAndStoppedRemotelyIsWritten) {
   char pattern[] = "/tmp/ace-grpc-XXXXXX";
   const char* dir = mkdtemp(pattern);
