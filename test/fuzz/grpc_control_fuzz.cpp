@@ -75,7 +75,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   (void)quiet;
   static Rig rig;
   FuzzedDataProvider in(data, size);
-  std::string task;  // the last task the service accepted
+  std::string next_task;     // the task the next episode gets (the last one accepted)
+  std::string episode_task;  // the task of the episode this input started
   bool started = false;
   for (int call = 0; call < 8 && in.remaining_bytes() > 0; ++call) {
     pb::Reply reply;
@@ -86,7 +87,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         rig.service->StartEpisode(nullptr, &r, &reply);
         check_reply(reply);
         if (reply.accepted()) {
-          if (!r.task().empty()) task = r.task();
+          if (!r.task().empty()) next_task = r.task();
+          episode_task = next_task;
           started = true;
         }
         break;
@@ -118,7 +120,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (!parse(in, r)) break;
         rig.service->SetTask(nullptr, &r, &reply);
         check_reply(reply);
-        if (reply.accepted()) task = r.task();
+        if (reply.accepted()) next_task = r.task();  // for the next episode, not this one
         break;
       }
       case 6:
@@ -142,12 +144,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   rig.episodes->wait_idle();
   pb::StatusReply s;
   rig.service->GetStatus(nullptr, nullptr, &s);
-  if (started && !task.empty() && s.state() == pb::IDLE && !s.episode_path().empty() &&
+  if (started && !episode_task.empty() && s.state() == pb::IDLE && !s.episode_path().empty() &&
       std::filesystem::exists(s.episode_path())) {
     ace::recorder::EpisodeReport report;
     if (ace::recorder::inspect_episode(s.episode_path(), report)) {
       for (const auto& [key, value] : report.attributes) {
-        if (key == "task" && value != task) std::abort();  // the file lies about its task
+        if (key == "task" && value != episode_task) std::abort();  // the file lies about it
       }
     }
   }
