@@ -112,11 +112,13 @@ void RosBridge::describe(ros2::DiagnosticsMessage& out) noexcept {
 
 void RosBridge::print_summary(std::FILE* out) const {
   std::fprintf(out,
-               "  ros2: %llu publishing cycles, %llu samples written, %llu refused, %llu heap "
-               "allocations after warm-up, %llu external e-stops\n",
+               "  ros2: %llu publishing cycles, %llu samples written, %llu refused, %llu without "
+               "a free preallocated sample, %llu heap allocations after warm-up, %llu external "
+               "e-stops\n",
                static_cast<unsigned long long>(topics_.cycles()),
                static_cast<unsigned long long>(topics_.writes()),
                static_cast<unsigned long long>(topics_.refused()),
+               static_cast<unsigned long long>(topics_.pool_misses()),
                static_cast<unsigned long long>(topics_.allocations()),
                static_cast<unsigned long long>(topics_.estops()));
 }

@@ -142,7 +142,12 @@ TEST(WebServer, ClientsBeyondTheLimitAreRefused) {
   for (int i = 0; i < 100 && server->counters().clients < 2; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   SocketReader c(server->port());
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  // The refusal (503 to the handshake) takes its time on a loaded machine: wait for it rather
+  // than a fixed interval (a failed check here would leave the readers' threads running).
+  for (int i = 0; i < 300 && !c.failed(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  for (int i = 0; i < 300 && a.messages() == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   CHECK_TRUE(c.failed());
   CHECK_EQUAL(0, c.messages());
   CHECK_TRUE(a.messages() > 0);
