@@ -90,13 +90,6 @@ endif
 ifeq ($(SAN),asan)
   export LSAN_OPTIONS ?= suppressions=$(CURDIR)/test/lsan.supp print_suppressions=0
 endif
-ifeq ($(SAN),asan)
-  # Under ASan, Cyclone DDS delivers no samples between the test and `ace emu h1` (and from the
-  # Fast DDS peer) within the tests' windows; the release and TSan variants run these suites.
-  export ACE_SKIP_SUITES ?= dds h1_dds dds_interop
-  export ACE_SKIP_SUITES_REASON ?= under ASan Cyclone DDS delivered no samples between processes; \
-    the release and TSan variants run these suites
-endif
 ifeq ($(SAN),tsan)
   export TSAN_OPTIONS ?= suppressions=$(CURDIR)/test/tsan.supp ignore_noninstrumented_modules=1 \
     second_deadlock_stack=1

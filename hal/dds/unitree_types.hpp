@@ -8,8 +8,20 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <type_traits>
 
 namespace ace::dds {
+
+// Unitree's CRC covers a message's memory image, padding included, and a robot computes it over
+// an image whose padding is zero. Value-initialisation (`T x{}`, `x = {}`) leaves padding
+// unspecified (clang fills it from the stack), and a sample Cyclone takes into a buffer writes
+// the members only: so every message, sent or received into, is cleared with this.
+template <class Message>
+void clear(Message& m) noexcept {
+  static_assert(std::is_trivially_copyable_v<Message>);
+  std::memset(static_cast<void*>(&m), 0, sizeof m);
+}
 
 namespace go {
 constexpr std::size_t kMotors = 20;

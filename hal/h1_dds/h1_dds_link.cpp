@@ -57,8 +57,10 @@ Status H1DdsLink::open() {
       if (!s) return std::move(s).context("h1_dds hands");
     }
   }
-  go_cmd_ = {};
-  hg_cmd_ = {};
+  dds::clear(go_cmd_);
+  dds::clear(hg_cmd_);
+  dds::clear(go_state_);
+  dds::clear(hg_state_);
   go_cmd_.head[0] = 0xFE;
   go_cmd_.head[1] = 0xEF;
   go_cmd_.level_flag = 0xFF;  // LOWLEVEL

@@ -54,7 +54,9 @@ Status H1Sim::open(const H1SimConfig& config) {
   tau_ = {};
   hand_.fill(1.0);  // open
   hand_target_ = hand_;
-  state_ = {};
+  dds::clear(state_);
+  dds::clear(arm_sdk_);
+  dds::clear(lowcmd_);
   state_.head[0] = 0xFE;
   state_.head[1] = 0xEF;
   state_.level_flag = 0xFF;

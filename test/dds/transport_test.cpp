@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstring>
+#include <new>
 #include <thread>
 
 #include "firmware_like/alloc_guard.hpp"
@@ -185,4 +187,42 @@ TEST(DdsTransport, LinkCycleAllocatesNothing) {
   CHECK(link.counters().hand_commands > 0);
   CHECK_EQUAL(0u, link.counters().bad_state_crc);
   link.stop();
+}
+
+// Unitree's CRC covers the struct image, padding included. Found when the DDS suites first ran
+// under ASan (a clang build): value-initialised messages there kept stack garbage in their
+// padding, so the link rejected every rt/lowstate as a bad CRC (its receive buffer's padding was
+// not zero) and would have sealed its commands over garbage. A link placed in memory full of
+// 0xAB must still accept the emulator's states and seal commands the emulator accepts.
+TEST(DdsTransport, MessagesAreClearedWhateverMemoryTheLinkLivesIn) {
+  if (!dds::available()) {
+    test_support::report_skip("this build has no Cyclone DDS");
+    return;
+  }
+  dds::go::LowState dirty;
+  std::memset(static_cast<void*>(&dirty), 0xAB, sizeof dirty);
+  dds::clear(dirty);
+  const auto* bytes = reinterpret_cast<const unsigned char*>(&dirty);
+  for (std::size_t i = 0; i < sizeof dirty; ++i) CHECK_EQUAL(0, bytes[i]);
+
+  dds_test::EmuChild emu;
+  if (!emu.start({"emu", "h1", "--domain", std::to_string(own_domain()), "--no-hands"})) {
+    test_support::report_skip("no ace binary to run `ace emu h1` from (ARM64 under qemu)");
+    return;
+  }
+  h1dds::H1DdsConfig lc = h1dds::default_h1_dds_config(h1dds::Family::Go);
+  lc.participant = loopback();
+  alignas(h1dds::H1DdsLink) unsigned char storage[sizeof(h1dds::H1DdsLink)];
+  std::memset(storage, 0xAB, sizeof storage);
+  auto* link = new (storage) h1dds::H1DdsLink(lc);
+  CHECK(link->open().is_ok());
+  for (int k = 0; k < 2000 && link->counters().states < 5; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    link->cycle(monotonic_now());
+  }
+  const std::uint64_t states = link->counters().states;
+  const std::uint64_t bad = link->counters().bad_state_crc;
+  link->~H1DdsLink();
+  CHECK_TEXT(states >= 5, std::to_string(states).c_str());
+  CHECK_EQUAL(0u, bad);
 }

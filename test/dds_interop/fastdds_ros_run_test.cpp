@@ -110,10 +110,11 @@ TEST(FastDdsRosRun, EveryTopicDecodesInFastDdsAndItsEstopStopsTheRobot) {
     if (line == "estop sent") estop_sent = true;
     if (!joints && ros_run_is(line, "rt/ace/robot/left/joint_states")) {
       joints = true;
-      CHECK_EQUAL("sensor_msgs::msg::dds_::JointState_", ros_run_field(line, "type"));
-      CHECK_EQUAL("ace/robot_left_base", ros_run_field(line, "frame"));
+      CHECK_EQUAL(std::string("sensor_msgs::msg::dds_::JointState_"), ros_run_field(line, "type"));
+      CHECK_EQUAL(std::string("ace/robot_left_base"), ros_run_field(line, "frame"));
       // The xArm7 model's joints; the xArm reports no Ability hand joints.
-      CHECK_EQUAL("joint1,joint2,joint3,joint4,joint5,joint6,joint7", ros_run_field(line, "names"));
+      CHECK_EQUAL(std::string("joint1,joint2,joint3,joint4,joint5,joint6,joint7"),
+                  ros_run_field(line, "names"));
       CHECK_EQUAL(7u, ros_run_count(ros_run_field(line, "position")));
       const long sec = std::atol(ros_run_field(line, "sec").c_str());
       CHECK_TEXT(sec >= started_s - 2 && sec <= ended_s + 2, line.c_str());  // ROS (system) time
@@ -126,9 +127,9 @@ TEST(FastDdsRosRun, EveryTopicDecodesInFastDdsAndItsEstopStopsTheRobot) {
     }
     if (!keypoints && ros_run_is(line, "rt/ace/exo/left/hand_keypoints")) {
       keypoints = true;
-      CHECK_EQUAL("geometry_msgs::msg::dds_::PoseArray_", ros_run_field(line, "type"));
-      CHECK_EQUAL("ace/exo_left_hand", ros_run_field(line, "frame"));
-      CHECK_EQUAL("21", ros_run_field(line, "poses"));
+      CHECK_EQUAL(std::string("geometry_msgs::msg::dds_::PoseArray_"), ros_run_field(line, "type"));
+      CHECK_EQUAL(std::string("ace/exo_left_hand"), ros_run_field(line, "frame"));
+      CHECK_EQUAL(std::string("21"), ros_run_field(line, "poses"));
     }
     if (!tf && ros_run_is(line, "rt/tf") && ros_run_field(line, "transforms") == "4") {
       tf = true;
