@@ -7,7 +7,7 @@
 
 #include <chrono>
 #include <cstring>
-#include <new>
+#include <memory>
 #include <thread>
 
 #include "firmware_like/alloc_guard.hpp"
@@ -214,7 +214,7 @@ TEST(DdsTransport, MessagesAreClearedWhateverMemoryTheLinkLivesIn) {
   lc.participant = loopback();
   alignas(h1dds::H1DdsLink) unsigned char storage[sizeof(h1dds::H1DdsLink)];
   std::memset(storage, 0xAB, sizeof storage);
-  auto* link = new (storage) h1dds::H1DdsLink(lc);
+  h1dds::H1DdsLink* link = std::construct_at(reinterpret_cast<h1dds::H1DdsLink*>(storage), lc);
   CHECK(link->open().is_ok());
   for (int k = 0; k < 2000 && link->counters().states < 5; ++k) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
@@ -222,7 +222,7 @@ TEST(DdsTransport, MessagesAreClearedWhateverMemoryTheLinkLivesIn) {
   }
   const std::uint64_t states = link->counters().states;
   const std::uint64_t bad = link->counters().bad_state_crc;
-  link->~H1DdsLink();
+  std::destroy_at(link);
   CHECK_TEXT(states >= 5, std::to_string(states).c_str());
   CHECK_EQUAL(0u, bad);
 }
