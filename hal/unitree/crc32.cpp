@@ -1,18 +1,35 @@
 #include "hal/unitree/crc32.hpp"
 
+#include <array>
+
 namespace ace::unitree {
 
 namespace {
 constexpr std::uint32_t kPoly = 0x04C11DB7;
 
-std::uint32_t feed_word(std::uint32_t crc, std::uint32_t word) noexcept {
-  for (int bit = 31; bit >= 0; --bit) {
-    const bool top = (crc & 0x80000000u) != 0;
-    const bool in = ((word >> bit) & 1u) != 0;
-    crc <<= 1;
-    if (top != in) crc ^= kPoly;
+// Unitree feeds each 32-bit word most significant bit first: the same as CRC-32/MPEG-2 over the
+// word's bytes in big-endian order, so a byte table does it in four steps instead of 32 (the
+// messages are 200 to 300 words, sealed and checked at 500 Hz to 1 kHz).
+constexpr std::array<std::uint32_t, 256> make_table() noexcept {
+  std::array<std::uint32_t, 256> t{};
+  for (std::uint32_t b = 0; b < 256; ++b) {
+    std::uint32_t crc = b << 24;
+    for (int i = 0; i < 8; ++i) crc = (crc & 0x80000000u) ? (crc << 1) ^ kPoly : crc << 1;
+    t[b] = crc;
   }
-  return crc;
+  return t;
+}
+constexpr std::array<std::uint32_t, 256> kTable = make_table();
+
+std::uint32_t feed_byte(std::uint32_t crc, std::uint32_t byte) noexcept {
+  return (crc << 8) ^ kTable[((crc >> 24) ^ byte) & 0xFFu];
+}
+
+std::uint32_t feed_word(std::uint32_t crc, std::uint32_t word) noexcept {
+  crc = feed_byte(crc, word >> 24);
+  crc = feed_byte(crc, word >> 16);
+  crc = feed_byte(crc, word >> 8);
+  return feed_byte(crc, word);
 }
 }  // namespace
 

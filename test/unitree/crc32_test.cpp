@@ -1,5 +1,8 @@
 #include "hal/unitree/crc32.hpp"
 
+#include <algorithm>
+#include <vector>
+
 #include <CppUTest/TestHarness.h>
 
 using namespace ace::unitree;
@@ -26,4 +29,21 @@ TEST(UnitreeCrc32, LittleEndianWordsEqualMpeg2OverReversedGroups) {
   CHECK_EQUAL(0xDF8A8A2Bu, crc32_le_words(le, 1));
   const std::uint8_t be[] = {0x12, 0x34, 0x56, 0x78};
   CHECK_EQUAL(crc32_mpeg2(be), crc32_le_words(le, 1));
+}
+
+TEST(UnitreeCrc32, WordsEqualTheBitwiseMpeg2OverReversedGroupsForAnyData) {
+  // crc32_le_words is table-driven; crc32_mpeg2 stays bit by bit, the reference here.
+  std::uint32_t seed = 12345;
+  std::vector<std::uint8_t> le, be;
+  for (std::size_t words = 0; words < 300; words += 7) {
+    le.resize(4 * words);
+    for (auto& b : le) {
+      seed = seed * 1664525u + 1013904223u;
+      b = static_cast<std::uint8_t>(seed >> 24);
+    }
+    be = le;
+    for (std::size_t w = 0; w < words; ++w)
+      std::reverse(be.begin() + 4 * w, be.begin() + 4 * w + 4);
+    CHECK_EQUAL(crc32_mpeg2(be), crc32_le_words(le, words));
+  }
 }
