@@ -52,6 +52,8 @@ struct ParticipantConfig {
   bool loopback_only = false;
   // Cyclone XML elements placed inside <Domain> after the project's own (advanced use).
   std::string extra_xml;
+  // The participant's USER_DATA QoS (discovery carries it to every peer); "": none.
+  std::string user_data;
 };
 
 // The Cyclone XML a configuration produces ("" when Cyclone's defaults or CYCLONEDDS_URI apply).

@@ -271,8 +271,14 @@ Status Participant::open(const ParticipantConfig& config) {
   }
   const std::string xml = participant_xml(config);
   if (Status s = join_domain(config.domain, xml); !s) return s;
+  dds_qos_t* qos = nullptr;
+  if (!config.user_data.empty()) {
+    qos = dds_create_qos();
+    dds_qset_userdata(qos, config.user_data.data(), config.user_data.size());
+  }
   const dds_entity_t p =
-      dds_create_participant(static_cast<dds_domainid_t>(config.domain), nullptr, nullptr);
+      dds_create_participant(static_cast<dds_domainid_t>(config.domain), qos, nullptr);
+  if (qos != nullptr) dds_delete_qos(qos);
   if (p < 0) {
     leave_domain(config.domain);
     return failed("create participant on domain " + std::to_string(config.domain) +

@@ -55,7 +55,11 @@ Status RosTopics::open(const RosTopicsConfig& config, RosFrameChannel& frames,
     return Status::error("ros2: diagnostics_hz must be in [0.1, rate_hz]");
   }
   if (!dds::available()) return Status::error("ros2: this build has no DDS (Cyclone DDS)");
-  if (Status s = participant_.open(config_.participant); !s) return std::move(s).context("ros2");
+  // ROS 2 adds a remote participant to its graph only when its USER_DATA names an enclave, as
+  // rmw_cyclonedds and rmw_fastrtps write it.
+  dds::ParticipantConfig pc = config_.participant;
+  if (pc.user_data.empty()) pc.user_data = "enclave=/;";
+  if (Status s = participant_.open(pc); !s) return std::move(s).context("ros2");
   const std::string& ns = config_.ros_namespace;
   const dds::ros::Time zero{0, 0};
   for (int r = 0; r < 2; ++r) {

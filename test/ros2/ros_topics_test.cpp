@@ -16,6 +16,10 @@
 #include "hal/dds/ros2_types.hpp"
 #include "test/common/skip.hpp"
 
+#ifdef ACE_HAVE_CYCLONEDDS
+#include <dds/dds.h>
+#endif
+
 #include <CppUTest/TestHarness.h>
 
 using namespace ace;
@@ -269,4 +273,43 @@ TEST(RosTopics, BadConfigurationsAreRefusedClearly) {
   s = topics.open(c, frames, run);
   CHECK_FALSE(s.is_ok());
   CHECK_TEXT(s.message().find("0 joint names") != std::string::npos, s.message().c_str());
+}
+
+TEST(RosTopics, TheParticipantNamesAnEnclaveAsRos2Does) {
+  if (!dds::available()) {
+    test_support::report_skip("this build has no Cyclone DDS");
+    return;
+  }
+#ifdef ACE_HAVE_CYCLONEDDS
+  ros2::RosFrameChannel frames;
+  FakeRun run;
+  ros2::RosTopics topics;
+  CHECK(topics.open(config_for_test(), frames, run).is_ok());
+  // Another participant reads the built-in participant topic: discovery's view of ours.
+  dds::Participant peer;
+  CHECK(peer.open(own_loopback()).is_ok());
+  const dds_entity_t reader =
+      dds_create_reader(peer.handle(), DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr);
+  CHECK(reader > 0);
+  bool found = false;
+  const Nanos end = monotonic_now() + 3 * kNanosPerSecond;
+  while (!found && monotonic_now() < end) {
+    void* samples[8] = {};
+    dds_sample_info_t infos[8];
+    const dds_return_t n = dds_read(reader, samples, infos, 8, 8);
+    for (dds_return_t i = 0; i < n; ++i) {
+      const auto* p = static_cast<const dds_builtintopic_participant_t*>(samples[i]);
+      void* data = nullptr;
+      size_t size = 0;
+      if (infos[i].valid_data && dds_qget_userdata(p->qos, &data, &size) && size > 0) {
+        found = std::string(static_cast<const char*>(data), size) == "enclave=/;";
+      }
+      dds_free(data);
+      if (found) break;
+    }
+    if (n > 0) (void)dds_return_loan(reader, samples, n);
+    if (!found) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  CHECK_TEXT(found, "a participant with USER_DATA enclave=/;");
+#endif
 }
