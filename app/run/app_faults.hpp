@@ -24,7 +24,10 @@
     "a wrist camera vanished or went silent; its hand holds, the camera is reopened every second") \
   X(RobotState, "robot_state",                                                                     \
     "the robot's measured state failed a sanity check (non-finite, out of range or not "           \
-    "following its command); the robot was stopped")
+    "following its command); the robot was stopped")                                               \
+  X(SimLate, "sim_late",                                                                           \
+    "a simulated device answered late (this machine ran it late; not a hardware fault); its "      \
+    "last sample is kept")
 
 namespace ace::app {
 

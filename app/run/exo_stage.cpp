@@ -31,7 +31,8 @@ void ExoStage::step(const CycleInfo& cycle) noexcept {
   const Nanos t0 = monotonic_now();
   const dxl::CycleResult r = bus_.cycle();
   const dxl::ExoSample& sample = bus_.last_good();
-  bus_fault_ = !r.fresh;
+  sim_late_ = config_.simulated && r.fault == dxl::ExoFault::kTimeout;
+  bus_fault_ = !r.fresh && !sim_late_;
   const auto bump = [](std::atomic<std::uint64_t>& c) {
     c.store(c.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
   };
@@ -42,7 +43,7 @@ void ExoStage::step(const CycleInfo& cycle) noexcept {
       bump(crc_errors_);
       break;
     case dxl::ExoFault::kTimeout:
-      bump(timeouts_);
+      bump(sim_late_ ? late_replies_ : timeouts_);
       break;
     case dxl::ExoFault::kServoMissing:
       bump(missing_servo_);
@@ -88,6 +89,7 @@ ExoStage::Counts ExoStage::counts() const noexcept {
   Counts c;
   c.crc_errors = crc_errors_.load(std::memory_order_relaxed);
   c.timeouts = timeouts_.load(std::memory_order_relaxed);
+  c.late_replies = late_replies_.load(std::memory_order_relaxed);
   c.missing_servo = missing_servo_.load(std::memory_order_relaxed);
   c.other = other_faults_.load(std::memory_order_relaxed);
   c.stale_periods = stale_periods_.load(std::memory_order_relaxed);

@@ -25,6 +25,10 @@ struct ExoStageConfig {
   std::string calibration_file;  // empty: sign +1, offset 0 (the emulator's convention)
   Nanos stale_after = 20 * kNanosPerMilli;
   Nanos cycle_timeout = 0;  // 0: the driver's bound (wire time + latency timers + 2 ms)
+  // The bus is the in-process emulator: a reply that misses the cycle's budget means this
+  // machine ran the emulator's thread late, not that a bus failed. It is counted as a late
+  // reply and raises sim_late, never exo_bus (the data still goes stale and the arm holds).
+  bool simulated = false;
 };
 
 class ExoStage final : public Stage {
@@ -40,12 +44,15 @@ class ExoStage final : public Stage {
   std::uint64_t stale_cycles() const noexcept { return stale_cycles_; }
   // The last cycle's read failed (same thread as step()).
   bool bus_fault() const noexcept { return bus_fault_; }
+  // The last cycle's emulator reply came late (simulated buses only; same thread as step()).
+  bool sim_late() const noexcept { return sim_late_; }
 
   // Event counts for the status line and the summary, readable from any thread: failed cycles
   // by reason, and stale periods (each time the data went stale, however long it stayed so).
   struct Counts {
     std::uint64_t crc_errors = 0;
     std::uint64_t timeouts = 0;
+    std::uint64_t late_replies = 0;  // simulated bus: replies that missed the budget
     std::uint64_t missing_servo = 0;
     std::uint64_t other = 0;  // servo error, port lost
     std::uint64_t stale_periods = 0;
@@ -66,8 +73,10 @@ class ExoStage final : public Stage {
   std::uint64_t last_sequence_ = 0;
   std::uint64_t stale_cycles_ = 0;
   bool bus_fault_ = false;
+  bool sim_late_ = false;
   bool was_stale_ = false;
   std::atomic<std::uint64_t> crc_errors_{0};
+  std::atomic<std::uint64_t> late_replies_{0};
   std::atomic<std::uint64_t> timeouts_{0};
   std::atomic<std::uint64_t> missing_servo_{0};
   std::atomic<std::uint64_t> other_faults_{0};

@@ -142,7 +142,7 @@ void MotionStage::step(const CycleInfo& cycle) noexcept {
   // late because that loop missed periods under load (its overruns count that), it is a late
   // simulated stage, not a hand out of view. Only the script hiding it (the h key) loses it.
   const bool scripted = config_.hand_source == HandSource::scripted;
-  bool any_stale = false, any_bus = false, any_lost = false;
+  bool any_stale = false, any_bus = false, any_lost = false, any_late = false;
   for (int e = 0; e < 2; ++e) {
     mapping::ExoArmInput& x = in_.exo[e];
     x.wrist_valid = false;
@@ -157,6 +157,7 @@ void MotionStage::step(const CycleInfo& cycle) noexcept {
       x.wrist_valid = got && w.valid;
       any_stale = any_stale || !x.wrist_valid;
       any_bus = any_bus || (io_.exo[e] != nullptr && io_.exo[e]->bus_fault());
+      any_late = any_late || (io_.exo[e] != nullptr && io_.exo[e]->sim_late());
       for (int i = 0; i < 3; ++i) {
         x.wrist.position[i] = w.position[static_cast<std::size_t>(i)];
         for (int k = 0; k < 3; ++k)
@@ -183,6 +184,7 @@ void MotionStage::step(const CycleInfo& cycle) noexcept {
   }
   faults_.set(AppFault::ExoStale, any_stale);
   faults_.set(AppFault::ExoBus, any_bus);
+  faults_.set(AppFault::SimLate, any_late);
   faults_.set(AppFault::HandLost, any_lost);
 
   in_.dt = last_start_ != 0 ? static_cast<double>(now - last_start_) * 1e-9

@@ -69,8 +69,10 @@ Status Pipeline::build_exo(int e) {
   c.calibration_file = a.calibration;
   c.stale_after = static_cast<Nanos>(config_.exo_stale_after_ms * 1e6);
   // The emulator answers at once over its pty: a lost reply must not cost the loop its period.
-  if (config_.exo_source == ExoSource::emulator)
+  if (config_.exo_source == ExoSource::emulator) {
     c.cycle_timeout = period_of(config_.rate_hz) * 3 / 10;
+    c.simulated = true;
+  }
   wrist_rings_[static_cast<std::size_t>(e)] = std::make_unique<WristRing>();
   exo_[static_cast<std::size_t>(e)] = std::make_unique<ExoStage>(
       c, *wrist_rings_[static_cast<std::size_t>(e)], faults_, *telemetry_);
@@ -395,13 +397,17 @@ void Pipeline::format_status(char* out, std::size_t size, double elapsed) noexce
     const auto& x = exo_[static_cast<std::size_t>(e)];
     if (!x || used >= sizeof detail) continue;
     const ExoStage::Counts k = x->counts();
-    if (k.crc_errors + k.timeouts + k.missing_servo + k.other + k.stale_periods == 0) continue;
-    const int n = std::snprintf(detail + used, sizeof detail - used,
-                                " | exo %s: %llu crc, %llu timeout, %llu missing, %llu stale",
-                                side_name(e), static_cast<unsigned long long>(k.crc_errors),
-                                static_cast<unsigned long long>(k.timeouts),
-                                static_cast<unsigned long long>(k.missing_servo),
-                                static_cast<unsigned long long>(k.stale_periods));
+    if (k.crc_errors + k.timeouts + k.late_replies + k.missing_servo + k.other + k.stale_periods ==
+        0)
+      continue;
+    const int n = std::snprintf(
+        detail + used, sizeof detail - used,
+        " | exo %s: %llu crc, %llu timeout, %llu late (emulator), %llu missing, %llu stale",
+        side_name(e), static_cast<unsigned long long>(k.crc_errors),
+        static_cast<unsigned long long>(k.timeouts),
+        static_cast<unsigned long long>(k.late_replies),
+        static_cast<unsigned long long>(k.missing_servo),
+        static_cast<unsigned long long>(k.stale_periods));
     if (n > 0) used += static_cast<std::size_t>(n);
   }
   // Which arm the watchdog held, counted since the start, as the summary does.
@@ -493,6 +499,10 @@ void Pipeline::print_summary(std::FILE* out) {
                  static_cast<unsigned long long>(k.timeouts),
                  static_cast<unsigned long long>(k.missing_servo));
     if (k.missing_servo > 0) std::fprintf(out, " (last: servo %d)", int{k.last_missing_id});
+    if (k.late_replies > 0) {
+      std::fprintf(out, ", %llu late replies from the emulator (machine load, not a bus fault)",
+                   static_cast<unsigned long long>(k.late_replies));
+    }
     std::fprintf(out, ", %llu other; %llu stale periods (%llu cycles)\n",
                  static_cast<unsigned long long>(k.other),
                  static_cast<unsigned long long>(k.stale_periods),
