@@ -38,7 +38,7 @@ app::RunConfig fast_rig(app::BackendKind backend = app::BackendKind::sim) {
 }
 
 struct Rig {
-  std::unique_ptr<app::Pipeline> p = std::make_unique<app::Pipeline>();
+  std::unique_ptr<app::Pipeline> p;
   void start(const app::RunConfig& c) {
     const Status b = p->build(c);
     if (!b) FAIL(b.message().c_str());
@@ -94,21 +94,25 @@ const bool kXarmWarm = [] {
 
 }  // namespace
 
-TEST_GROUP(SafetyE2E){
-    // The emulators and mocks allocate on their own threads while CppUTest switches its
-    // per-test accounting; their memory is checked by their own suites, so these whole-pipeline
-    // tests run with plain new/delete. Allocations on the loop threads are still counted by the
-    // pipeline's guard (allocations_after_start).
-    void setup() override{MemoryLeakWarningPlugin::saveAndDisableNewDeleteOverloads();
-}
-void teardown() override {
-  MemoryLeakWarningPlugin::restoreNewDeleteOverloads();
-}
-}
-;
+// The emulators and mocks allocate on their own threads while CppUTest switches its per-test
+// accounting; their memory is checked by their own suites, so these whole-pipeline tests run
+// with plain new/delete. Allocations on the loop threads are still counted by the pipeline's
+// guard (allocations_after_start). The rig is the group's: a failed check leaves the test body
+// at once, and teardown still stops the pipeline and its emulators' threads.
+TEST_GROUP(SafetyE2E) {
+  Rig rig;
+  void setup() override {
+    MemoryLeakWarningPlugin::saveAndDisableNewDeleteOverloads();
+    rig.p = std::make_unique<app::Pipeline>();
+  }
+  void teardown() override {
+    if (rig.p) rig.p->stop();
+    rig.p.reset();
+    MemoryLeakWarningPlugin::restoreNewDeleteOverloads();
+  }
+};
 
 TEST(SafetyE2E, StaleExoskeletonDataHoldsTheArm) {
-  Rig rig;
   rig.start(fast_rig());
   rig.wait_tracking();
   sleep_ms(300);
@@ -135,7 +139,6 @@ TEST(SafetyE2E, StaleExoskeletonDataHoldsTheArm) {
 }
 
 TEST(SafetyE2E, LostHandHoldsTheHandWhileTheArmContinues) {
-  Rig rig;
   rig.start(fast_rig());
   rig.wait_tracking();
   sleep_ms(500);
@@ -167,7 +170,6 @@ TEST(SafetyE2E, AScriptedHandIsNeverLostOnlyHidden) {
   app::RunConfig c = fast_rig();
   c.hand_stale_after_ms = 1.0;
   c.script_phase_s = 0.3;  // a new pose every 0.3 s
-  Rig rig;
   rig.start(c);
   rig.wait_tracking();
   sleep_ms(600);
@@ -185,7 +187,6 @@ TEST(SafetyE2E, AScriptedHandIsNeverLostOnlyHidden) {
 }
 
 TEST(SafetyE2E, EStopStopsTheRobotAndBlocksCommands) {
-  Rig rig;
   rig.start(fast_rig());
   rig.wait_tracking();
   const app::LoggedBackend& sim = *rig.p->sim_arm(1);
@@ -203,7 +204,6 @@ TEST(SafetyE2E, EStopStopsTheRobotAndBlocksCommands) {
 }
 
 TEST(SafetyE2E, LostSimLinkStopsWithAClearMessage) {
-  Rig rig;
   rig.start(fast_rig());
   rig.wait_tracking();
   rig.p->sim_arm(0)->cut_link(true);
@@ -216,7 +216,6 @@ TEST(SafetyE2E, LostSimLinkStopsWithAClearMessage) {
 }
 
 TEST(SafetyE2E, XarmMockDroppingTheConnectionStopsTheRun) {
-  Rig rig;
   app::RunConfig c = fast_rig(app::BackendKind::xarm_mock);
   rig.start(c);
   for (int i = 0; i < 400 && rig.p->robot_stage(1)->sent() < 50; ++i) sleep_ms(5);
@@ -237,7 +236,6 @@ TEST(SafetyE2E, MappingOutsideTheSafetySphereIsClamped) {
     a->workspace_radius = 0.05;
     a->position_scale.setConstant(6.0);
   }
-  Rig rig;
   CHECK(rig.p->build(c).is_ok());
   app::SentCommandRing& ring = rig.p->enable_recording();
   CHECK(rig.p->start().is_ok());
