@@ -32,25 +32,29 @@ std::string summary_of(app::Pipeline& p) {
 
 }  // namespace
 
-TEST_GROUP(OperatorText){// Whole-pipeline test: plain new/delete (see safety_e2e_test.cpp).
-                         void setup()
-                             override{MemoryLeakWarningPlugin::saveAndDisableNewDeleteOverloads();
-}
-void teardown() override {
-  MemoryLeakWarningPlugin::restoreNewDeleteOverloads();
-}
-}
-;
+// Whole-pipeline tests: plain new/delete (see safety_e2e_test.cpp). The pipeline belongs to
+// the group, so that teardown stops it even when a check failed midway.
+TEST_GROUP(OperatorText) {
+  std::unique_ptr<app::Pipeline> p;
+  void setup() override {
+    MemoryLeakWarningPlugin::saveAndDisableNewDeleteOverloads();
+    p = std::make_unique<app::Pipeline>();
+  }
+  void teardown() override {
+    if (p) p->stop();
+    p.reset();
+    MemoryLeakWarningPlugin::restoreNewDeleteOverloads();
+  }
+};
 
 TEST(OperatorText, AOneArmRigRefusesMirrorForWantOfTheArm) {
   app::RunConfig c = app::default_run_config();
   const Status l = app::load_run_config("configs/single_arm_demo.yaml", c);
   CHECK_TEXT(l.is_ok(), l.message().c_str());
   c.telemetry_file.clear();
-  app::Pipeline p;
-  const Status b = p.build(c);
+  const Status b = p->build(c);
   CHECK_TEXT(b.is_ok(), b.message().c_str());
-  const Status s = p.motion().request_mode(mapping::Mode::mirror);
+  const Status s = p->motion().request_mode(mapping::Mode::mirror);
   STRCMP_CONTAINS("mode mirror: there is no left robot arm", s.message().c_str());
   CHECK_TRUE(s.message().find("wrist_init_pos") == std::string::npos);
 }
@@ -62,10 +66,9 @@ TEST(OperatorText, BimanualWithoutContactPointsIsRefused) {
     a->contact_target_point.setZero();
   }
   c.telemetry_file.clear();
-  app::Pipeline p;
-  const Status b = p.build(c);
+  const Status b = p->build(c);
   CHECK_TEXT(b.is_ok(), b.message().c_str());
-  const Status s = p.motion().request_mode(mapping::Mode::bimanual);
+  const Status s = p->motion().request_mode(mapping::Mode::bimanual);
   STRCMP_CONTAINS("mode bimanual: this configuration sets no contact points", s.message().c_str());
 }
 
@@ -73,7 +76,6 @@ TEST(OperatorText, TheSummaryTellsTheModeAtTheEndAndHowTrackingStarted) {
   app::RunConfig c = app::default_run_config();
   c.backend = app::BackendKind::sim;
   c.telemetry_file.clear();
-  auto p = std::make_unique<app::Pipeline>();
   CHECK_TRUE(p->build(c).is_ok());
   // The summary reads the loops' counters, so it is taken while no loop runs.
   std::string before = summary_of(*p);
@@ -112,7 +114,6 @@ TEST(OperatorText, ExoFaultsNameTheirArmAndAreCounted) {
   app::RunConfig c = app::default_run_config();
   c.backend = app::BackendKind::sim;
   c.telemetry_file.clear();
-  auto p = std::make_unique<app::Pipeline>();
   CHECK_TRUE(p->build(c).is_ok());
   CHECK_TRUE(p->start().is_ok());
   dxl::Emulator::Periodic faults;
@@ -142,7 +143,6 @@ TEST(OperatorText, ExoFaultsNameTheirArmAndAreCounted) {
 TEST(OperatorText, ALateMockThreadIsNoRobotLinkFault) {
   app::RunConfig c = app::default_run_config();  // the in-process xArm mocks
   c.telemetry_file.clear();
-  auto p = std::make_unique<app::Pipeline>();
   CHECK_TRUE(p->build(c).is_ok());
   CHECK_TRUE(p->start().is_ok());
   p->request_start();
@@ -164,7 +164,6 @@ TEST(OperatorText, ARefusedEnableNamesTheJointTheDistanceAndTheThreshold) {
   c.backend = app::BackendKind::sim;
   c.enable_threshold = 1e-6;  // no first target is that close: every enable is refused
   c.telemetry_file.clear();
-  auto p = std::make_unique<app::Pipeline>();
   CHECK_TRUE(p->build(c).is_ok());
   CHECK_TRUE(p->start().is_ok());
   p->request_start();
@@ -194,7 +193,6 @@ TEST(OperatorText, WatchdogHoldsNameTheirArmAndAreCounted) {
   app::RunConfig c = app::default_run_config();
   c.backend = app::BackendKind::sim;
   c.telemetry_file.clear();
-  auto p = std::make_unique<app::Pipeline>();
   CHECK_TRUE(p->build(c).is_ok());
   CHECK_TRUE(p->start().is_ok());
   p->request_start();
