@@ -591,7 +591,10 @@ int run(int argc, char** argv, int first) {
     for (int k = keys.next(); k >= 0; k = keys.next()) on_key(k, pipeline, control, estopped);
     if (recording.active()) pipeline.set_record_status(control.record_status().c_str());
     pipeline.format_status(line, sizeof line, elapsed);
-    if (web_server.running()) web_bridge.publish_status_line(line);
+    if (web_server.running()) {
+      web_bridge.publish_status_line(line);
+      web_bridge.publish_figures(pipeline.sample_live_figures());
+    }
     if (tty) {
       // Erase to the end of the line: a shorter line must not keep the tail of the last.
       std::printf("\r%s\033[K", line);

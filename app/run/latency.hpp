@@ -5,6 +5,7 @@
 // write() runs after the loops stopped.
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -47,7 +48,15 @@ class LatencyChannel {
     stats_.record(value);
     ++buckets_[static_cast<std::size_t>(TimingStats::bucket_of(value))];
     series_.record(t, value);
+    newest_.store(value, std::memory_order_relaxed);
+    if (value > peak_.load(std::memory_order_relaxed))
+      peak_.store(value, std::memory_order_relaxed);
   }
+  // Live figures for one observer thread (the status line's): the newest value, and the
+  // largest since the last take_peak(). A sample racing take_peak() may land in either period;
+  // both are only shown, never acted on.
+  Nanos newest() const noexcept { return newest_.load(std::memory_order_relaxed); }
+  Nanos take_peak() noexcept { return peak_.exchange(0, std::memory_order_relaxed); }
   const TimingStats& stats() const noexcept { return stats_; }
   const LatencySeries& series() const noexcept { return series_; }
   std::uint64_t bucket(int i) const noexcept { return buckets_[static_cast<std::size_t>(i)]; }
@@ -56,6 +65,8 @@ class LatencyChannel {
   TimingStats stats_;
   std::array<std::uint64_t, TimingStats::kBuckets> buckets_{};
   LatencySeries series_;
+  std::atomic<Nanos> newest_{0};
+  std::atomic<Nanos> peak_{0};
 };
 
 // The pipeline's latency channels. Stage channels time one stage's work; the end-to-end

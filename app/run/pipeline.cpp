@@ -374,8 +374,8 @@ void Pipeline::format_status(char* out, std::size_t size, double elapsed) noexce
     rate = static_cast<double>(control_snapshot_.cycles - previous) * 1e9 /
            static_cast<double>(control_snapshot_.stamp - previous_stamp);
   }
-  static double shown_rate = 0.0;
-  if (rate > 0) shown_rate = rate;
+  if (rate > 0) control_rate_hz_ = rate;
+  const double shown_rate = control_rate_hz_;
   Nanos e2e = 0, hand = 0;
   unsigned long long sent = 0;
   bool stopped = false;
@@ -435,6 +435,45 @@ void Pipeline::format_status(char* out, std::size_t size, double elapsed) noexce
       static_cast<double>(hand) * 1e-6,
       motion_->started() ? "tracking" : "waiting for start gesture",
       mapping::to_string(motion_->mode()), sent, stopped ? " (STOPPED)" : "", rec, faults, detail);
+}
+
+namespace {
+
+LiveLoopFigures loop_figures(const LoopSnapshot& s, double rate_hz) {
+  LiveLoopFigures f;
+  f.present = true;
+  f.rate_hz = rate_hz;
+  f.period_error_p99 = s.period_error_p99;
+  f.max_cycle = s.max_cycle;
+  f.overruns = s.overruns;
+  f.missed = s.missed;
+  return f;
+}
+
+}  // namespace
+
+LiveFigures Pipeline::sample_live_figures() noexcept {
+  LiveFigures f;
+  f.control = loop_figures(control_snapshot_, control_rate_hz_);
+  if (Loop* vision = vision_loop(); vision != nullptr) {
+    const LoopSnapshot previous = vision_snapshot_;
+    if (vision->snapshots().read_new(vision_snapshot_) && previous.stamp != 0 &&
+        vision_snapshot_.stamp > previous.stamp) {
+      vision_rate_hz_ = static_cast<double>(vision_snapshot_.cycles - previous.cycles) * 1e9 /
+                        static_cast<double>(vision_snapshot_.stamp - previous.stamp);
+    }
+    f.vision = loop_figures(vision_snapshot_, vision_rate_hz_);
+  }
+  for (std::size_t i = 0; i < f.latency.size(); ++i) {
+    LatencyChannel& c = (*telemetry_)[static_cast<Latency>(i)];
+    LiveLatencyFigure& l = f.latency[i];
+    l.newest = c.newest();
+    l.peak = c.take_peak();
+    // The channel's count belongs to its recording thread; the atomics are zero only before
+    // the first sample.
+    l.seen = l.newest > 0 || l.peak > 0;
+  }
+  return f;
 }
 
 void Pipeline::print_summary(std::FILE* out) {

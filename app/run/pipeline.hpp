@@ -20,6 +20,7 @@
 #include "app/run/exo_stage.hpp"
 #include "app/run/hand_stage.hpp"
 #include "app/run/latency.hpp"
+#include "app/run/live_figures.hpp"
 #include "app/run/logged_backend.hpp"
 #include "app/run/messages.hpp"
 #include "app/run/motion_stage.hpp"
@@ -73,6 +74,9 @@ class Pipeline {
 
   // One status line (no newline), allocation-free.
   void format_status(char* out, std::size_t size, double elapsed_s) noexcept;
+  // The console's plots: loop rates and the latency channels' newest and peak values. Same
+  // thread as format_status() and after it (it reuses the control snapshot that one read).
+  LiveFigures sample_live_figures() noexcept;
   void print_summary(std::FILE* out);
   Status write_telemetry(const std::string& path, double duration_s) const;
 
@@ -142,6 +146,9 @@ class Pipeline {
   std::array<std::unique_ptr<Loop>, 2> vision_;  // [1]: the vision loop ([0] unused for now)
   std::unique_ptr<Executive> executive_;
   LoopSnapshot control_snapshot_{};
+  double control_rate_hz_ = 0.0;
+  LoopSnapshot vision_snapshot_{};
+  double vision_rate_hz_ = 0.0;
   const Loop* first_vision_loop() const noexcept;
   Status set_thread_plan();
   bool built_ = false;

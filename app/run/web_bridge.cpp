@@ -51,6 +51,40 @@ void field(std::string& out, const char* name, std::uint64_t value) {
   out += std::to_string(value);
 }
 
+void loop_object(std::string& out, const char* name, const LiveLoopFigures& l) {
+  if (!l.present) return;
+  key(out, name);
+  out += '{';
+  field(out, "rate_hz", l.rate_hz);
+  field(out, "period_error_p99_us", static_cast<double>(l.period_error_p99) * 1e-3);
+  field(out, "max_cycle_us", static_cast<double>(l.max_cycle) * 1e-3);
+  field(out, "overruns", l.overruns);
+  field(out, "missed", l.missed);
+  out += '}';
+}
+
+// Microseconds for every channel: the page scales each plot itself.
+void figures_json(std::string& out, const LiveFigures& f) {
+  key(out, "loops");
+  out += '{';
+  loop_object(out, "control", f.control);
+  loop_object(out, "vision", f.vision);
+  out += '}';
+  key(out, "latency");
+  out += '[';
+  for (std::size_t i = 0; i < f.latency.size(); ++i) {
+    const LiveLatencyFigure& l = f.latency[i];
+    if (!l.seen) continue;
+    if (out.back() != '[') out += ',';
+    out += '{';
+    field(out, "name", std::string(latency_name(static_cast<Latency>(i))));
+    field(out, "newest_us", static_cast<double>(l.newest) * 1e-3);
+    field(out, "peak_us", static_cast<double>(l.peak) * 1e-3);
+    out += '}';
+  }
+  out += ']';
+}
+
 web::WebReply answer(const Status& s, const char* done) {
   return {s.is_ok(), s.is_ok() ? std::string(done) : s.message()};
 }
@@ -65,6 +99,11 @@ void WebBridge::publish_status_line(const char* line) {
   line_ = line;
 }
 
+void WebBridge::publish_figures(const LiveFigures& figures) {
+  std::lock_guard lock(line_mutex_);
+  figures_ = figures;
+}
+
 std::string WebBridge::state_json() {
   const grpc_stream::ControlStatus s = control_.status();
   std::string out = "{";
@@ -73,6 +112,7 @@ std::string WebBridge::state_json() {
   {
     std::lock_guard lock(line_mutex_);
     field(out, "status_line", line_);
+    figures_json(out, figures_);
   }
   field(out, "mode", std::string(mapping::to_string(s.mode)));
   field(out, "tracking", s.started);

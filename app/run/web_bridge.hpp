@@ -4,12 +4,14 @@
 // control service's status (never from the control loop directly), and the console's buttons
 // mapped onto RunControl, the same calls as the keys and the gRPC control service.
 //
-// The status line is handed over by the thread that prints it (publish_status_line), since
-// Pipeline::format_status() must stay on one thread.
+// The status line and the loop and latency figures are handed over by the thread that prints
+// the line (publish_status_line, publish_figures), since Pipeline::format_status() and the
+// loops' snapshot readers must stay on one thread.
 
 #include <mutex>
 #include <string>
 
+#include "app/run/live_figures.hpp"
 #include "app/run/run_control.hpp"
 #include "firmware_like/clock.hpp"
 #include "pipeline/web/web_server.hpp"
@@ -23,6 +25,8 @@ class WebBridge final : public web::WebHandler {
   WebBridge(Pipeline& pipeline, RunControl& control);
   // Any thread but the loops' (allocates, locks).
   void publish_status_line(const char* line);
+  // The same thread, with Pipeline::sample_live_figures(): what the latency plots show.
+  void publish_figures(const LiveFigures& figures);
   std::string state_json() override;
   web::WebReply control(const std::string& action, const std::string& argument) override;
 
@@ -32,6 +36,7 @@ class WebBridge final : public web::WebHandler {
   Nanos started_;
   std::mutex line_mutex_;
   std::string line_;
+  LiveFigures figures_;
 };
 
 }  // namespace ace::app

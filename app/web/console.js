@@ -1,8 +1,10 @@
 // The console page: renders each state message from /ws and sends the buttons' controls.
 import { controlRequest, socketUrl, view } from './console_model.mjs';
+import { Plots } from './plots.js';
 
 const token = new URLSearchParams(window.location.search).get('token') ?? '';
 const $ = (id) => document.getElementById(id);
+const plots = new Plots($('latency-plot'), $('latency-legend'), $('loop-plot'), $('loop-legend'));
 
 function rows(tbody, items, cells) {
   tbody.replaceChildren(
@@ -36,6 +38,7 @@ function render(state) {
   $('status-line').textContent = v.statusLine;
   rows($('robots').tBodies[0], v.robots, ['arm', 'sent', 'state']);
   rows($('faults').tBodies[0], v.faults, ['name', 'now', 'message']);
+  plots.update(state);
   document.body.dataset.updates = String(Number(document.body.dataset.updates ?? 0) + 1);
 }
 

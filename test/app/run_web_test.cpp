@@ -5,7 +5,9 @@
 // file is on disk.
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -62,8 +64,12 @@ LoopFigures run_with_clients(int clients, int ms) {
   }
   CHECK_TRUE(p->start().is_ok());
   p->request_start();
+  // As ace run's main thread does: the status line and the plots' figures every 100 ms.
+  char line[1024];
   for (int t = 0; t < ms; t += 100) {
-    bridge.publish_status_line("status");
+    p->format_status(line, sizeof line, t * 1e-3);
+    bridge.publish_status_line(line);
+    bridge.publish_figures(p->sample_live_figures());
     sleep_ms(100);
   }
   p->stop();
@@ -148,6 +154,56 @@ TEST(RunWeb, AnEStopFromTheConsoleStopsTheRobot) {
   CHECK_TRUE(state.body.find("\"name\":\"estop\"") != std::string::npos);
   p->stop();
   server.stop();
+}
+
+namespace {
+
+// The number after `"name":` at or after `from` in a JSON text; NaN when absent.
+double number_after(const std::string& json, const std::string& name, std::size_t from = 0) {
+  const std::size_t at = json.find("\"" + name + "\":", from);
+  if (at == std::string::npos) return std::nan("");
+  return std::strtod(json.c_str() + at + name.size() + 3, nullptr);
+}
+
+}  // namespace
+
+TEST(RunWeb, TheStateCarriesTheLoopRatesAndEveryLatencyChannel) {
+  auto p = std::make_unique<app::Pipeline>();
+  const app::RunConfig config = sim_config();
+  CHECK_TRUE(p->build(config).is_ok());
+  app::RunControl control(*p, nullptr);
+  app::WebBridge bridge(*p, control);
+  CHECK_TRUE(p->start().is_ok());
+  p->request_start();
+  char line[1024];
+  for (int t = 0; t < 1200; t += 100) {
+    p->format_status(line, sizeof line, t * 1e-3);
+    bridge.publish_figures(p->sample_live_figures());
+    sleep_ms(100);
+  }
+  const std::string state = bridge.state_json();
+  p->stop();
+  // The loops run at their configured rates (a loaded machine may miss some deadlines).
+  const std::size_t control_at = state.find("\"control\":{");
+  const std::size_t vision_at = state.find("\"vision\":{");
+  CHECK_TRUE(control_at != std::string::npos && vision_at != std::string::npos);
+  const double control_hz = number_after(state, "rate_hz", control_at);
+  const double vision_hz = number_after(state, "rate_hz", vision_at);
+  std::printf("\n  state: control %.1f Hz (configured %.0f), vision %.1f Hz (configured %.0f)\n",
+              control_hz, config.rate_hz, vision_hz, config.vision_rate_hz);
+  CHECK_TRUE(control_hz > 0.5 * config.rate_hz && control_hz < 1.05 * config.rate_hz);
+  CHECK_TRUE(vision_hz > 0.5 * config.vision_rate_hz && vision_hz < 1.05 * config.vision_rate_hz);
+  CHECK_TRUE(number_after(state, "overruns", control_at) >= 0);
+  // Every channel of the simulated rig (exoskeleton, mapping, IK, commands, the scripted hand).
+  for (int i = 0; i < static_cast<int>(app::Latency::Count); ++i) {
+    const std::string name = app::latency_name(static_cast<app::Latency>(i));
+    const std::size_t at = state.find("{\"name\":\"" + name + "\"");
+    CHECK_TEXT(at != std::string::npos, name.c_str());
+    const double newest = number_after(state, "newest_us", at);
+    const double peak = number_after(state, "peak_us", at);
+    CHECK_TEXT(newest > 0 && newest < 1e6, name.c_str());
+    CHECK_TEXT(peak >= 0 && peak < 1e6, name.c_str());
+  }
 }
 
 TEST(RunWeb, OtherInterfacesNeedTheExplicitFlagAndAToken) {

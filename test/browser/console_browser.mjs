@@ -79,7 +79,33 @@ async function main() {
     if (!(shownSent > 0 && shownSent <= state.robots[0].commands_sent)) fail('commands sent differ');
     const shownFaults = await page.$$eval('#faults tbody tr td:first-child', (t) => t.map((e) => e.textContent));
     for (const f of shownFaults) if (!state.faults.some((g) => g.name === f)) fail(`fault ${f} not in the run`);
-    await page.screenshot({ path: join(shots, 'console-running.png') });
+    // The plots: a line per latency channel the run reports and the control loop's rate, drawn.
+    await page.waitForFunction(() => Number(document.getElementById('latency-plot').dataset.series) >= 2 &&
+      Number(document.getElementById('loop-plot').dataset.series) >= 1, { timeout: 10000 });
+    const legendText = await text('latency-legend');
+    if (!legendText.includes('encoder → command')) fail(`no encoder → command plot: ${legendText}`);
+    state = await api();
+    const channels = state.latency.map((l) => l.name);
+    for (const c of ['encoder_to_command', 'exo_read', 'ik']) if (!channels.includes(c)) fail(`no ${c} in the state`);
+    const plotted = await page.$eval('#latency-plot', (e) => Number(e.dataset.series));
+    if (plotted !== channels.length) fail(`${plotted} latency lines for ${channels.length} channels`);
+    for (const id of ['latency-plot', 'loop-plot']) {
+      const lit = await page.$eval(`#${id}`, (c) => {
+        const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+        let n = 0;
+        for (let i = 0; i < d.length; i += 4) if (d[i + 3] > 0) ++n;
+        return n;
+      });
+      if (lit < 500) fail(`the ${id} canvas is blank (${lit} pixels drawn)`);
+    }
+    // The rate shown is of a message between the two polls; a loaded machine moves it by tens
+    // of per cent from one 100 ms period to the next.
+    const rateShown = await text('loop-legend');
+    const after = (await api()).loops.control.rate_hz;
+    const hz = Number(rateShown.match(/control ([0-9.]+) Hz/)?.[1]);
+    const [low, high] = [Math.min(state.loops.control.rate_hz, after), Math.max(state.loops.control.rate_hz, after)];
+    if (!(hz >= 0.6 * low && hz <= 1.4 * high)) fail(`control rate shown ${rateShown}, the run reports ${low}..${high}`);
+    await page.screenshot({ path: join(shots, 'console-running.png'), fullPage: true });
 
     // An episode from the page's buttons, on disk afterwards.
     await page.type('#task', 'stack cups');
