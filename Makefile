@@ -211,6 +211,25 @@ BENCH_BINS := $(patsubst test/bench/%.cpp,$(OUT)/bench/%,$(BENCH_MAINS))
 .DEFAULT_GOAL := all
 
 all: $(ACE_BIN) $(TEST_BINS)
+
+# The console's 3D view library (three.js from npm: scripts/web-vendor, installed by
+# scripts/setup with npm ci) is copied next to the page, so the server serves it from its own
+# folder (app/web/vendor/, never fetched from the internet) and `make install` carries it. Without
+# the npm folder the page says the 3D view is unavailable. Only the binary depends on it, since
+# every variant (release, sanitizers, ARM64) serves the same page.
+WEB_VENDOR_SRC := scripts/web-vendor/node_modules/three
+ifneq ($(wildcard $(WEB_VENDOR_SRC)/package.json),)
+WEB_VENDOR := app/web/vendor/three.module.js app/web/vendor/three.core.js app/web/vendor/three.LICENSE
+app/web/vendor/three.%.js: $(WEB_VENDOR_SRC)/build/three.%.js
+	@mkdir -p $(dir $@)
+	@echo "  COPY  $@"
+	$(Q)cp $< $@
+app/web/vendor/three.LICENSE: $(WEB_VENDOR_SRC)/LICENSE
+	@mkdir -p $(dir $@)
+	$(Q)cp $< $@
+endif
+.PHONY: web-vendor
+web-vendor: $(WEB_VENDOR)
 lib: $(LIBACE)
 tests: $(TEST_BINS)
 
@@ -249,7 +268,7 @@ $(LIBACE): $(LIB_OBJS)
 	@echo "  AR    $@"
 	$(Q)rm -f $@ && $(AR) rcs $@ $^
 
-$(ACE_BIN): $(call obj,$(MAIN_SRC)) $(ALLOC_OBJ) $(LIBACE)
+$(ACE_BIN): $(call obj,$(MAIN_SRC)) $(ALLOC_OBJ) $(LIBACE) | $(WEB_VENDOR)
 	@mkdir -p $(dir $@)
 	@echo "  LINK  $@"
 	$(Q)$(CXX) $(LDFLAGS) -o $@ $^ $(LDLIBS)

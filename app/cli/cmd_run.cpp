@@ -532,6 +532,7 @@ int run(int argc, char** argv, int first) {
   app::WebBridge web_bridge(pipeline, control);
   web::WebServer web_server;
   if (args.has("web")) {
+    if (Status s = web_bridge.enable_scene(); !s) return fail(s.message(), 1);
     if (Status s = start_web(args, web_bridge, web_server); !s) return fail(s.message(), 2);
   }
   install_stop_signal_handlers();

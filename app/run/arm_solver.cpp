@@ -45,6 +45,15 @@ class ArmSolverT final : public ArmSolver {
     return true;
   }
 
+  bool joint_origins(const double* q, Eigen::Vector3d* out) noexcept override {
+    typename Model::Config c(Dof);
+    for (int i = 0; i < Dof; ++i) c[i] = q[i];
+    if (!kinematics::jacobian(model_, data_, c, jacobian_)) return false;
+    for (int i = 0; i < Dof; ++i) out[i] = data_.joint_origin[static_cast<std::size_t>(i)];
+    out[Dof] = data_.tip_position;
+    return true;
+  }
+
   double lower(int i) const noexcept override { return model_.lower()[i]; }
   double upper(int i) const noexcept override { return model_.upper()[i]; }
   double velocity_limit(int i) const noexcept override { return model_.velocity_limit()[i]; }
@@ -52,6 +61,7 @@ class ArmSolverT final : public ArmSolver {
  private:
   Model model_;
   kinematics::Data<Dof> data_;
+  typename Model::Jacobian jacobian_;
   ik::ArmIk<Dof> ik_;
 };
 

@@ -23,6 +23,9 @@ class ArmSolver {
   virtual ik::IkResult solve(const Eigen::Isometry3d& target, const double* seed,
                              double* q_out) noexcept = 0;
   virtual bool fk(const double* q, Eigen::Isometry3d& out) noexcept = 0;
+  // The origin of every joint frame, base to tip, then the tip: dof() + 1 points in the base
+  // frame. False for non-finite joints.
+  virtual bool joint_origins(const double* q, Eigen::Vector3d* out) noexcept = 0;
   virtual double lower(int i) const noexcept = 0;
   virtual double upper(int i) const noexcept = 0;
   virtual double velocity_limit(int i) const noexcept = 0;

@@ -34,6 +34,23 @@ struct HandFrame {
 using HandMsg = Stamped<HandFrame>;
 using HandChannel = LatestValue<HandMsg>;
 
+// Each robot arm's mapped target and its safety sphere, in the robot root frame, as the
+// control loop last computed them: for observers off the loop (the console's 3D view).
+struct TargetSnapshot {
+  struct Arm {
+    bool active = false;          // enabled and mapped this cycle
+    bool outside_sphere = false;  // projected onto the sphere
+    std::array<double, 3> position{};
+    std::array<double, 9> rotation{};  // column-major
+    std::array<double, 3> sphere_center{};
+    double sphere_radius = 0.0;
+  };
+  std::array<Arm, 2> arm{};  // by robot side
+  bool started = false;
+  Nanos stamp = 0;
+};
+using TargetChannel = LatestValue<TargetSnapshot>;
+
 // Base velocity for a mobile base (B1), robot frame.
 struct BaseVelocity {
   double vx = 0.0;  // [m/s] forward

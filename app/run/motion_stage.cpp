@@ -6,9 +6,7 @@
 
 namespace ace::app {
 
-namespace {
-
-Eigen::Isometry3d base_pose(const RobotArmSettings& a) {
+Eigen::Isometry3d arm_base_pose(const RobotArmSettings& a) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() = (Eigen::AngleAxisd(a.base_rpy.z(), Eigen::Vector3d::UnitZ()) *
                 Eigen::AngleAxisd(a.base_rpy.y(), Eigen::Vector3d::UnitY()) *
@@ -17,6 +15,8 @@ Eigen::Isometry3d base_pose(const RobotArmSettings& a) {
   t.translation() = a.base_position;
   return t;
 }
+
+namespace {
 
 // The exoskeleton arm that drives robot arm r.
 int driving_exo(mapping::Mode mode, int r) {
@@ -69,10 +69,43 @@ Status MotionStage::configure() {
       return Status::error("motion: robot arm without kinematics");
     }
     if (solvers_[static_cast<std::size_t>(r)] != nullptr) {
-      base_inverse_[static_cast<std::size_t>(r)] = base_pose(config_.arm[r]).inverse();
+      base_inverse_[static_cast<std::size_t>(r)] = arm_base_pose(config_.arm[r]).inverse();
+    }
+  }
+  // A mode switch takes the sphere of the arm that drove the robot arm before (mode_config).
+  for (int m = 0; m < 3; ++m) {
+    const mapping::MappingConfig c =
+        mapping::mode_config(config_.mapping, static_cast<mapping::Mode>(m));
+    for (int r = 0; r < 2; ++r) {
+      const mapping::ArmMappingConfig& a = r == 0 ? c.left : c.right;
+      const Eigen::Vector3d centre = c.robot_from_target * a.workspace_center;
+      spheres_[static_cast<std::size_t>(m)][static_cast<std::size_t>(r)] =
+          Eigen::Vector4d(centre.x(), centre.y(), centre.z(), a.workspace_radius);
     }
   }
   return Status::ok();
+}
+
+void MotionStage::publish_targets(Nanos now) noexcept {
+  if (targets_ == nullptr) return;
+  TargetSnapshot s;
+  s.started = out_.started;
+  s.stamp = now;
+  const int mode = mode_.load(std::memory_order_relaxed);
+  for (int r = 0; r < 2; ++r) {
+    const mapping::ArmTarget& t = out_.arm[r];
+    TargetSnapshot::Arm& a = s.arm[static_cast<std::size_t>(r)];
+    a.active = t.active && solvers_[static_cast<std::size_t>(r)] != nullptr;
+    a.outside_sphere = t.outside_sphere;
+    for (int i = 0; i < 3; ++i) a.position[static_cast<std::size_t>(i)] = t.robot.position[i];
+    for (int i = 0; i < 9; ++i)
+      a.rotation[static_cast<std::size_t>(i)] = t.robot.rotation.data()[i];
+    const Eigen::Vector4d& sphere =
+        spheres_[static_cast<std::size_t>(mode)][static_cast<std::size_t>(r)];
+    a.sphere_center = {sphere.x(), sphere.y(), sphere.z()};
+    a.sphere_radius = sphere.w();
+  }
+  targets_->write(s);
 }
 
 Status MotionStage::activate() {
@@ -243,6 +276,7 @@ void MotionStage::step(const CycleInfo& cycle) noexcept {
   }
   faults_.set(AppFault::SphereClamped, outside);
   faults_.set(AppFault::IkUnreachable, unreachable);
+  publish_targets(now);
 }
 
 }  // namespace ace::app

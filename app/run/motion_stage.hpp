@@ -57,7 +57,11 @@ class MotionStage final : public Stage {
     return hand_[static_cast<std::size_t>(exo_side)];
   }
 
+  // Same thread as step() only; other threads read the target channel.
   const mapping::MappingOutput& last_output() const noexcept { return out_; }
+  // The observer seam: every cycle's mapped targets and safety spheres go to this channel
+  // when set (before start).
+  void set_target_channel(TargetChannel* channel) noexcept { targets_ = channel; }
   std::uint64_t outside_sphere_cycles() const noexcept { return outside_sphere_; }
   bool started() const noexcept { return started_.load(std::memory_order_relaxed); }
   // Tracking began on request_start() (the s key, --no-gesture, gRPC), not on the gesture.
@@ -67,6 +71,7 @@ class MotionStage final : public Stage {
 
  private:
   void hand_targets(int robot_side, int exo_side, ArmCommand& cmd) noexcept;
+  void publish_targets(Nanos now) noexcept;
 
   const RunConfig& config_;
   MotionInputs io_;
@@ -92,6 +97,12 @@ class MotionStage final : public Stage {
   bool start_requested_ = false;  // loop thread: a request reached the mapper
   std::uint64_t outside_sphere_ = 0;
   Nanos last_start_ = 0;
+  TargetChannel* targets_ = nullptr;
+  // Per mode and robot arm: the safety sphere in the robot root frame (centre, radius).
+  std::array<std::array<Eigen::Vector4d, 2>, 3> spheres_{};
 };
+
+// The arm's base in the robot root frame (RobotArmSettings::base_position, base_rpy).
+Eigen::Isometry3d arm_base_pose(const RobotArmSettings& arm);
 
 }  // namespace ace::app

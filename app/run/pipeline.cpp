@@ -255,6 +255,22 @@ RobotStateChannel* Pipeline::enable_state_channel(int robot_side) {
   return state_channels_[r].get();
 }
 
+RobotStateChannel* Pipeline::enable_console_state_channel(int robot_side) {
+  const auto r = static_cast<std::size_t>(robot_side);
+  if (!robots_[r]) return nullptr;
+  if (!console_state_channels_[r])
+    console_state_channels_[r] = std::make_unique<RobotStateChannel>();
+  robots_[r]->set_console_state_channel(console_state_channels_[r].get());
+  return console_state_channels_[r].get();
+}
+
+TargetChannel* Pipeline::enable_target_channel() {
+  if (!motion_) return nullptr;
+  if (!target_channel_) target_channel_ = std::make_unique<TargetChannel>();
+  motion_->set_target_channel(target_channel_.get());
+  return target_channel_.get();
+}
+
 Status Pipeline::enable_tap(const TapOutputs& outputs) {
   if (!built_ || started_) return Status::error("tap: after build(), before start()");
   if (tap_) return Status::error("tap: already enabled");

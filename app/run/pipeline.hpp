@@ -53,6 +53,10 @@ class Pipeline {
   // For observers outside the loops (the renderer): each enabled robot arm publishes its
   // measured state every control cycle; null for a disabled arm. Call before start().
   RobotStateChannel* enable_state_channel(int robot_side);
+  // The console's own: the same states in a second channel (one reader each), and the motion
+  // stage's mapped targets and safety spheres. Call before start().
+  RobotStateChannel* enable_console_state_channel(int robot_side);
+  TargetChannel* enable_target_channel();
   // For the recorder's exoskeleton and hand streams and the gRPC stream: adds the TapStage as
   // the control loop's last stage. Once, after build(), before start().
   Status enable_tap(const TapOutputs& outputs);
@@ -135,6 +139,8 @@ class Pipeline {
   std::array<std::unique_ptr<CommandRing>, 2> command_rings_;
   std::unique_ptr<SentCommandRing> record_ring_;
   std::array<std::unique_ptr<RobotStateChannel>, 2> state_channels_;
+  std::array<std::unique_ptr<RobotStateChannel>, 2> console_state_channels_;
+  std::unique_ptr<TargetChannel> target_channel_;
   std::array<std::unique_ptr<ExoStage>, 2> exo_;
   std::array<std::unique_ptr<HandStage>, 2> hands_;
   std::unique_ptr<MotionStage> motion_;

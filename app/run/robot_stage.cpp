@@ -63,14 +63,15 @@ void RobotStage::lose_link(RobotError e) noexcept {
 }
 
 void RobotStage::publish_state() noexcept {
-  if (states_ == nullptr) return;
+  if (states_ == nullptr && console_states_ == nullptr) return;
   robot::RobotState s = state_;
   // Backends without hand feedback (the xArm's Ability hands): show what was commanded.
   if (s.hand_count == 0 && out_.hand_count > 0) {
     s.hand_count = out_.hand_count;
     s.hand = out_.hand;
   }
-  states_->write(s);
+  if (states_ != nullptr) states_->write(s);
+  if (console_states_ != nullptr) console_states_->write(s);
 }
 
 void RobotStage::step(const CycleInfo& cycle) noexcept {

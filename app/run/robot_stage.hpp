@@ -73,6 +73,8 @@ class RobotStage final : public Stage {
   void set_record_ring(SentCommandRing* ring) noexcept { record_ = ring; }
   // The observer seam: every polled state goes to this channel when set (before start).
   void set_state_channel(RobotStateChannel* channel) noexcept { states_ = channel; }
+  // A second observer (the console), each channel having one reader.
+  void set_console_state_channel(RobotStateChannel* channel) noexcept { console_states_ = channel; }
   // The base seam: set before start for a backend that drives a base.
   void set_base_drive(BaseDrive* base) noexcept { base_ = base; }
 
@@ -144,6 +146,7 @@ class RobotStage final : public Stage {
 
   SentCommandRing* record_ = nullptr;
   RobotStateChannel* states_ = nullptr;
+  RobotStateChannel* console_states_ = nullptr;
   BaseDrive* base_ = nullptr;
   SequenceCounter record_seq_;
   std::atomic<Nanos> live_e2e_{0};

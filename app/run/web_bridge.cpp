@@ -3,12 +3,16 @@
 #include <cstdio>
 
 #include "app/run/app_faults.hpp"
+#include "app/run/json_out.hpp"
 #include "app/run/pipeline.hpp"
 #include "pipeline/web/web_request.hpp"
 
 namespace ace::app {
 
 namespace {
+
+using json_out::field;
+using json_out::key;
 
 const char* state_name(recorder::EpisodeState s) {
   switch (s) {
@@ -20,35 +24,6 @@ const char* state_name(recorder::EpisodeState s) {
       return "failed";
   }
   return "unknown";
-}
-
-void key(std::string& out, const char* name) {
-  if (out.back() != '{' && out.back() != '[') out += ',';
-  out += '"';
-  out += name;
-  out += "\":";
-}
-
-void field(std::string& out, const char* name, const std::string& value) {
-  key(out, name);
-  web::append_json_string(out, value);
-}
-
-void field(std::string& out, const char* name, bool value) {
-  key(out, name);
-  out += value ? "true" : "false";
-}
-
-void field(std::string& out, const char* name, double value) {
-  key(out, name);
-  char n[40];
-  std::snprintf(n, sizeof n, "%.6g", value);
-  out += n;
-}
-
-void field(std::string& out, const char* name, std::uint64_t value) {
-  key(out, name);
-  out += std::to_string(value);
 }
 
 void loop_object(std::string& out, const char* name, const LiveLoopFigures& l) {
@@ -143,6 +118,7 @@ std::string WebBridge::state_json() {
     out += '}';
   }
   out += ']';
+  scene_.append_json(out);
   key(out, "faults");
   out += '[';
   const AppFaults& faults = pipeline_.faults();

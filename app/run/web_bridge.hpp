@@ -13,6 +13,7 @@
 
 #include "app/run/live_figures.hpp"
 #include "app/run/run_control.hpp"
+#include "app/run/web_scene.hpp"
 #include "firmware_like/clock.hpp"
 #include "pipeline/web/web_server.hpp"
 
@@ -27,6 +28,8 @@ class WebBridge final : public web::WebHandler {
   void publish_status_line(const char* line);
   // The same thread, with Pipeline::sample_live_figures(): what the latency plots show.
   void publish_figures(const LiveFigures& figures);
+  // After pipeline.build(), before start(): the 3D view's robot arms, targets and spheres.
+  Status enable_scene() { return scene_.attach(pipeline_); }
   std::string state_json() override;
   web::WebReply control(const std::string& action, const std::string& argument) override;
 
@@ -37,6 +40,7 @@ class WebBridge final : public web::WebHandler {
   std::mutex line_mutex_;
   std::string line_;
   LiveFigures figures_;
+  WebScene scene_;  // console thread (state_json) once attached
 };
 
 }  // namespace ace::app

@@ -1,10 +1,14 @@
 // The console page: renders each state message from /ws and sends the buttons' controls.
 import { controlRequest, socketUrl, view } from './console_model.mjs';
 import { Plots } from './plots.js';
+import { sceneArms } from './scene_model.mjs';
+import { createSceneView } from './scene_view.js';
 
 const token = new URLSearchParams(window.location.search).get('token') ?? '';
 const $ = (id) => document.getElementById(id);
 const plots = new Plots($('latency-plot'), $('latency-legend'), $('loop-plot'), $('loop-legend'));
+let sceneView = null;
+createSceneView($('scene-view'), $('scene-note')).then((v) => { sceneView = v; });
 
 function rows(tbody, items, cells) {
   tbody.replaceChildren(
@@ -39,6 +43,13 @@ function render(state) {
   rows($('robots').tBodies[0], v.robots, ['arm', 'sent', 'state']);
   rows($('faults').tBodies[0], v.faults, ['name', 'now', 'message']);
   plots.update(state);
+  const arms = sceneArms(state.scene);
+  rows($('scene-joints').tBodies[0], arms.map((a) => ({ arm: a.arm, joints: a.jointText || 'not measured yet' })),
+    ['arm', 'joints']);
+  if (sceneView) {
+    sceneView.update(state);
+    document.body.dataset.sceneFrames = String(Number(document.body.dataset.sceneFrames ?? 0) + 1);
+  }
   document.body.dataset.updates = String(Number(document.body.dataset.updates ?? 0) + 1);
 }
 

@@ -104,6 +104,12 @@ TEST(Install, TheInstalledAceFindsItsDataFromAnotherDirectory) {
       FAIL((std::string(file) + " missing").c_str());
   }
   CHECK_FALSE(std::filesystem::exists(prefix + "/share/ace-rt/robots/kinematics"));
+  // The console's page, and the 3D view's library make copied next to it from npm.
+  CHECK_TRUE(std::filesystem::exists(prefix + "/share/ace-rt/app/web/index.html"));
+  if (std::filesystem::exists(absolute("app/web/vendor/three.module.js"))) {
+    CHECK_TRUE(std::filesystem::exists(prefix + "/share/ace-rt/app/web/vendor/three.module.js"));
+    CHECK_TRUE(std::filesystem::exists(prefix + "/share/ace-rt/app/web/vendor/three.core.js"));
+  }
 
   const std::string ace = prefix + "/bin/ace";
   rc = run_in(elsewhere, ace + " run --duration 0.5 --quiet --no-keys", out);

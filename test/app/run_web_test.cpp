@@ -52,6 +52,7 @@ LoopFigures run_with_clients(int clients, int ms) {
   CHECK_TRUE(p->build(sim_config()).is_ok());
   app::RunControl control(*p, nullptr);
   app::WebBridge bridge(*p, control);
+  CHECK_TRUE(bridge.enable_scene().is_ok());
   web::WebServer server;
   web::WebOptions o;
   o.port = 0;
@@ -203,6 +204,135 @@ TEST(RunWeb, TheStateCarriesTheLoopRatesAndEveryLatencyChannel) {
     const double peak = number_after(state, "peak_us", at);
     CHECK_TEXT(newest > 0 && newest < 1e6, name.c_str());
     CHECK_TEXT(peak >= 0 && peak < 1e6, name.c_str());
+  }
+}
+
+namespace {
+
+// The numbers of the JSON array that follows `"name":` at or after `from` (flattened, so an
+// array of points gives x, y, z, x, ...); `end` is where the array closed.
+std::vector<double> numbers_after(const std::string& json, const std::string& name,
+                                  std::size_t from, std::size_t* end = nullptr) {
+  std::vector<double> out;
+  std::size_t at = json.find("\"" + name + "\":[", from);
+  if (at == std::string::npos) return out;
+  at += name.size() + 3;
+  int depth = 0;
+  for (; at < json.size(); ++at) {
+    const char c = json[at];
+    if (c == '[') {
+      ++depth;
+    } else if (c == ']') {
+      if (--depth == 0) break;
+    } else if (c == '-' || (c >= '0' && c <= '9')) {
+      char* stop = nullptr;
+      out.push_back(std::strtod(json.c_str() + at, &stop));
+      at = static_cast<std::size_t>(stop - json.c_str()) - 1;
+    }
+  }
+  if (end != nullptr) *end = at;
+  return out;
+}
+
+}  // namespace
+
+TEST(RunWeb, TheSceneHasEachArmsJointOriginsItsMeasuredJointsTargetAndSphere) {
+  auto p = std::make_unique<app::Pipeline>();
+  const app::RunConfig config = sim_config();
+  CHECK_TRUE(p->build(config).is_ok());
+  app::RunControl control(*p, nullptr);
+  app::WebBridge bridge(*p, control);
+  CHECK_TRUE(bridge.enable_scene().is_ok());
+  // The run's own view of the measured joints: the renderer's channel, beside the console's.
+  app::RobotStateChannel* own[2] = {p->enable_state_channel(0), p->enable_state_channel(1)};
+  CHECK_TRUE(p->start().is_ok());
+  p->request_start();
+  sleep_ms(800);
+  p->stop();
+  const std::string state = bridge.state_json();
+  // The xArm7 model file (robots/xarm7/xarm7.yaml), by hand: each joint's origin is a fixed
+  // offset from the previous joint's frame, so the distance between consecutive origins is the
+  // norm of that offset whatever the joints: base -> joint1 0.267; joint2 on joint1; 0.293;
+  // 0.0525; |(0.0775, -0.3425)| = 0.351163; joint6 on joint5; |(0.076, 0.097)| = 0.123231; the
+  // flange on joint7.
+  const double links[] = {0.267, 0.0, 0.293, 0.0525, 0.351163, 0.0, 0.123231, 0.0};
+  for (int r = 0; r < 2; ++r) {
+    const char* side = r == 0 ? "left" : "right";
+    const std::size_t at = state.find(std::string("{\"arm\":\"") + side + "\",\"measured\":true");
+    CHECK_TEXT(at != std::string::npos, side);
+    robot::RobotState last;
+    CHECK_TRUE(own[r]->read_new(last));
+    const std::vector<double> joints = numbers_after(state, "joints", at);
+    LONGS_EQUAL(7, joints.size());
+    for (int j = 0; j < 7; ++j)
+      DOUBLES_EQUAL(last.arm[static_cast<std::size_t>(j)], joints[j], 1e-5);
+    const std::vector<double> points = numbers_after(state, "points", at);
+    LONGS_EQUAL(3 * 9, points.size());  // base, seven joints, the flange
+    // The base where the configuration puts it (robot.<side>.base_position: 0, +-0.4, 0).
+    DOUBLES_EQUAL(0.0, points[0], 1e-9);
+    DOUBLES_EQUAL(r == 0 ? 0.4 : -0.4, points[1], 1e-9);
+    DOUBLES_EQUAL(0.0, points[2], 1e-9);
+    for (int k = 0; k < 8; ++k) {
+      const double dx = points[3 * k + 3] - points[3 * k];
+      const double dy = points[3 * k + 4] - points[3 * k + 1];
+      const double dz = points[3 * k + 5] - points[3 * k + 2];
+      DOUBLES_EQUAL(links[k], std::sqrt(dx * dx + dy * dy + dz * dz), 2e-5);
+    }
+    // The sphere of the mapping configuration, turned into the robot root frame; the mapped
+    // target never outside it (the mapper projects it onto the sphere).
+    const mapping::ArmMappingConfig& arm = r == 0 ? config.mapping.left : config.mapping.right;
+    const Eigen::Vector3d centre = config.mapping.robot_from_target * arm.workspace_center;
+    const std::size_t sphere_at = state.find("\"sphere\":", at);
+    const std::vector<double> c = numbers_after(state, "center", sphere_at);
+    LONGS_EQUAL(3, c.size());
+    for (int i = 0; i < 3; ++i) DOUBLES_EQUAL(centre[i], c[i], 1e-6);
+    DOUBLES_EQUAL(arm.workspace_radius, number_after(state, "radius", sphere_at), 1e-6);
+    const std::size_t target_at = state.find("\"target\":{\"active\":true", at);
+    CHECK_TEXT(target_at != std::string::npos && target_at < sphere_at, side);
+    const std::vector<double> t = numbers_after(state, "position", target_at);
+    LONGS_EQUAL(3, t.size());
+    const double from_centre = (Eigen::Vector3d(t[0], t[1], t[2]) - centre).norm();
+    CHECK_TEXT(from_centre <= arm.workspace_radius + 1e-6, side);
+  }
+}
+
+TEST(RunWeb, EveryPlatformsArmsAreInTheScene) {
+  struct Platform {
+    const char* config;
+    int arms;
+    int dof;  // of each arm, from its model file
+  };
+  // xArm7 (7), H1's arms (4), GR-1's (7), Franka (7), B1's Z1 (6), a one-arm rig.
+  const Platform platforms[] = {
+      {"configs/xarm7_ability.yaml", 2, 7}, {"configs/h1_inspire.yaml", 2, 4},
+      {"configs/gr1_gripper.yaml", 2, 7},   {"configs/franka_gripper_bimanual.yaml", 2, 7},
+      {"configs/b1_z1.yaml", 1, 6},         {"configs/single_arm_demo.yaml", 1, 7}};
+  for (const Platform& platform : platforms) {
+    app::RunConfig c = app::default_run_config();
+    const Status l = app::load_run_config(platform.config, c);
+    CHECK_TEXT(l.is_ok(), l.message().c_str());
+    c.telemetry_file.clear();
+    auto p = std::make_unique<app::Pipeline>();
+    const Status b = p->build(c);
+    CHECK_TEXT(b.is_ok(), b.message().c_str());
+    app::RunControl control(*p, nullptr);
+    app::WebBridge bridge(*p, control);
+    const Status e = bridge.enable_scene();
+    CHECK_TEXT(e.is_ok(), e.message().c_str());
+    CHECK_TRUE(p->start().is_ok());
+    sleep_ms(300);
+    p->stop();
+    const std::string state = bridge.state_json();
+    int arms = 0;
+    for (std::size_t at = state.find("\"measured\":true"); at != std::string::npos;
+         at = state.find("\"measured\":true", at + 1)) {
+      ++arms;
+      CHECK_EQUAL_TEXT(static_cast<std::size_t>(platform.dof),
+                       numbers_after(state, "joints", at).size(), platform.config);
+      CHECK_EQUAL_TEXT(static_cast<std::size_t>(3 * (platform.dof + 2)),
+                       numbers_after(state, "points", at).size(), platform.config);
+    }
+    CHECK_EQUAL_TEXT(platform.arms, arms, platform.config);
   }
 }
 

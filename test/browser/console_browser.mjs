@@ -22,6 +22,20 @@ function fail(message) {
   throw new Error(message);
 }
 
+// A step that never settles (a page too busy to answer the driver) must fail the test, not end
+// it quietly when nothing is left to wait for.
+let finished = false;
+const watchdog = setTimeout(() => {
+  console.error('browser test: no progress for 120 s (the page or the driver hung)');
+  process.exit(1);
+}, 120000);
+process.on('exit', (code) => {
+  if (!finished && code === 0) {
+    console.error('browser test: ended before it finished (a step never completed)');
+    process.exitCode = 1;
+  }
+});
+
 async function main() {
   let puppeteer;
   try {
@@ -53,8 +67,10 @@ async function main() {
     browser = await puppeteer.launch({
       executablePath: CHROMIUM,
       userDataDir: join(dir, 'profile'),
-      args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-        '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+      // WebGL for the 3D view from SwiftShader, the CPU renderer (no GPU here).
+      args: ['--headless', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+        '--disable-quic', '--no-first-run', '--disable-background-networking',
+        '--disable-component-update', '--disable-sync'],
     });
     const page = await browser.newPage();
     await page.setViewport({ width: 1100, height: 820 });
@@ -105,6 +121,32 @@ async function main() {
     const hz = Number(rateShown.match(/control ([0-9.]+) Hz/)?.[1]);
     const [low, high] = [Math.min(state.loops.control.rate_hz, after), Math.max(state.loops.control.rate_hz, after)];
     if (!(hz >= 0.6 * low && hz <= 1.4 * high)) fail(`control rate shown ${rateShown}, the run reports ${low}..${high}`);
+    // The 3D view: drawn by WebGL (pixels other than the background, some in the left arm's
+    // colour), one entry per robot arm the run reports.
+    await page.waitForFunction(() => Number(document.body.dataset.sceneFrames ?? 0) >= 3, { timeout: 10000 })
+      .catch(() => text('scene-note').then((n) => fail(`no 3D view: ${n}`)));
+    const drawn = await page.$eval('#scene-view canvas', (c) => {
+      const copy = document.createElement('canvas');
+      copy.width = c.width;
+      copy.height = c.height;
+      const ctx = copy.getContext('2d');
+      ctx.drawImage(c, 0, 0);
+      const d = ctx.getImageData(0, 0, c.width, c.height).data;
+      let lit = 0, leftArm = 0;
+      for (let i = 0; i < d.length; i += 4) {
+        if (Math.abs(d[i] - 0x15) + Math.abs(d[i + 1] - 0x17) + Math.abs(d[i + 2] - 0x1a) > 30) ++lit;
+        if (d[i + 2] > 200 && d[i + 1] > 150 && d[i] < 140) ++leftArm;
+      }
+      return { lit, leftArm, size: c.width * c.height };
+    });
+    if (drawn.lit < 2000 || drawn.leftArm < 50) fail(`the 3D view looks blank: ${JSON.stringify(drawn)}`);
+    state = await api();
+    const sceneArms = await page.$$eval('#scene-joints tbody tr td:first-child', (t) => t.map((e) => e.textContent));
+    if (sceneArms.join() !== state.scene.arms.map((a) => a.arm).join()) fail(`3D arms differ: ${sceneArms}`);
+    for (const a of state.scene.arms) {
+      if (!a.measured || a.points.length !== a.joints.length + 2) fail(`arm ${a.arm}: ${a.points.length} points for ${a.joints.length} joints`);
+      if (!(a.sphere.radius > 0)) fail(`arm ${a.arm} has no safety sphere`);
+    }
     await page.screenshot({ path: join(shots, 'console-running.png'), fullPage: true });
 
     // An episode from the page's buttons, on disk afterwards.
@@ -135,12 +177,24 @@ async function main() {
     const sent = (await api()).robots[0].commands_sent;
     await new Promise((r) => setTimeout(r, 300));
     if ((await api()).robots[0].commands_sent !== sent) fail('commands still sent after the e-stop');
-    await page.screenshot({ path: join(shots, 'console-estopped.png') });
+    // Stopped, the arms hold still: the page's joints are the run's own.
+    await new Promise((r) => setTimeout(r, 400));
+    const runJoints = (await api()).scene.arms.map((a) => a.joints.map((q) => q * 180 / Math.PI));
+    const pageJoints = (await page.$$eval('#scene-joints tbody tr td:nth-child(2)', (t) => t.map((e) => e.textContent)))
+      .map((s) => s.split(' ').map((v) => Number.parseFloat(v)));
+    for (let a = 0; a < runJoints.length; ++a) {
+      if (pageJoints[a]?.length !== runJoints[a].length ||
+          runJoints[a].some((q, i) => Math.abs(q - pageJoints[a][i]) > 0.051)) {
+        fail(`arm ${a} joints: page ${pageJoints[a]}, run ${runJoints[a].map((q) => q.toFixed(2))}`);
+      }
+    }
+    await page.screenshot({ path: join(shots, 'console-estopped.png'), fullPage: true });
     if (external.length) fail(`the page fetched from elsewhere: ${external.join(' ')}`);
     if (errors.length) fail(`page errors: ${errors.join('; ')}`);
     console.log(`browser test: ok, episode ${episode} on disk, e-stop click -> latched in the ` +
       `backend (the server's reply) ${clickMs} ms, robot stopped as seen by a state poll within ` +
       `${stoppedMs} ms, screenshots in ${shots}/`);
+    finished = true;
   } finally {
     if (browser) await browser.close();
     run.kill('SIGTERM');
@@ -149,7 +203,7 @@ async function main() {
   }
 }
 
-main().catch((e) => {
+main().finally(() => clearTimeout(watchdog)).catch((e) => {
   if (!process.exitCode) console.error(`browser test: ${e.message}`);
   process.exitCode = 1;
 });
