@@ -10,6 +10,7 @@ Status HandStage::configure() {
   if (config_.source == HandSource::video || config_.source == HandSource::camera) {
     const bool live = config_.source == HandSource::camera;
     tracker_ = std::make_unique<hand::HandTracker>();
+    if (preview_channel_ != nullptr && !preview_) preview_ = std::make_unique<CameraPreview>();
     // One inference thread by default: the vision loop's step should not depend on a thread
     // pool's wake-ups; hand.threads trades that for speed on a slow CPU.
     hand::HandTrackerOptions options;
@@ -164,6 +165,40 @@ void HandStage::step_tracked() noexcept {
   // After the hand is published, so the copy (up to 900 KB) adds nothing to its latency.
   if (record_sink_ != nullptr && frame.record != nullptr)
     (void)record_sink_->offer_image(record_camera_, *frame.record);
+  publish_preview(frame);
+}
+
+void HandStage::publish_preview(const FeedFrame& frame) noexcept {
+  if (preview_channel_ == nullptr || !preview_ || !frame.rgb.valid()) return;
+  if (last_preview_ != 0 && frame.capture - last_preview_ < preview_interval_) return;
+  last_preview_ = frame.capture;
+  // Every step-th pixel in both directions (nearest neighbour): a few thousand copies, so the
+  // preview costs the loop microseconds; the console thread compresses it.
+  const int w = frame.rgb.width, h = frame.rgb.height;
+  const int step = std::max((w + CameraPreview::kMaxWidth - 1) / CameraPreview::kMaxWidth,
+                            (h + CameraPreview::kMaxHeight - 1) / CameraPreview::kMaxHeight);
+  CameraPreview& p = *preview_;
+  p.width = w / step;
+  p.height = h / step;
+  for (int y = 0; y < p.height; ++y) {
+    const std::uint8_t* row =
+        frame.rgb.data + static_cast<std::size_t>(y * step) * frame.rgb.stride;
+    std::uint8_t* out = p.rgb.data() + static_cast<std::size_t>(3 * y * p.width);
+    for (int x = 0; x < p.width; ++x) {
+      const std::uint8_t* px = row + static_cast<std::size_t>(3 * x * step);
+      out[3 * x] = px[0];
+      out[3 * x + 1] = px[1];
+      out[3 * x + 2] = px[2];
+    }
+  }
+  p.capture = frame.capture;
+  ++p.frame;
+  p.present = result_.hand_present;
+  for (std::size_t i = 0; i < 21; ++i) {
+    p.landmarks[2 * i] = result_.image[i].x / static_cast<float>(w);
+    p.landmarks[2 * i + 1] = result_.image[i].y / static_cast<float>(h);
+  }
+  preview_channel_->write(p);
 }
 
 void print_camera_summary(std::FILE* out, const HandStage& stage) {

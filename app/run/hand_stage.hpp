@@ -83,6 +83,12 @@ class HandStage final : public Stage {
     record_width_ = width;
     record_height_ = height;
   }
+  // Before start, source video or camera: a preview of the tracked frames with their landmarks
+  // goes to `channel`, at most one per `interval`.
+  void set_preview_channel(PreviewChannel* channel, Nanos interval) noexcept {
+    preview_channel_ = channel;
+    preview_interval_ = interval;
+  }
   const HandStageConfig& settings() const noexcept { return config_; }
   int joint_count() const noexcept { return joints_; }
   const retarget::VectorRetargeter* retargeter() const noexcept { return retargeter_.get(); }
@@ -99,6 +105,7 @@ class HandStage final : public Stage {
   // retargeting fails.
   void fill(HandFrame& f) noexcept;
   void publish(HandMsg& msg, Nanos cycle_start, Nanos capture) noexcept;
+  void publish_preview(const FeedFrame& frame) noexcept;
 
   HandStageConfig config_;
   HandChannel& out_;
@@ -119,6 +126,10 @@ class HandStage final : public Stage {
   recorder::RecordSink* record_sink_ = nullptr;
   std::size_t record_camera_ = 0;
   int record_width_ = 0, record_height_ = 0;
+  PreviewChannel* preview_channel_ = nullptr;
+  Nanos preview_interval_ = 0;
+  Nanos last_preview_ = 0;
+  std::unique_ptr<CameraPreview> preview_;  // made at configure: too large for the loop's stack
 };
 
 // One summary line for a camera-fed hand stage (video or live): frames, hands found, tracker

@@ -51,6 +51,21 @@ struct TargetSnapshot {
 };
 using TargetChannel = LatestValue<TargetSnapshot>;
 
+// A small copy of a wrist camera's newest tracked frame and its 21 landmarks, for observers
+// off the vision loop (the console). The loop fills it at a bounded rate by subsampling.
+struct CameraPreview {
+  static constexpr int kMaxWidth = 192;
+  static constexpr int kMaxHeight = 144;
+  int width = 0;  // of the copy
+  int height = 0;
+  Nanos capture = 0;
+  std::uint64_t frame = 0;            // counts previews written
+  bool present = false;               // the tracker found a hand
+  std::array<float, 42> landmarks{};  // x, y of each landmark as a fraction of the image
+  std::array<std::uint8_t, 3 * kMaxWidth * kMaxHeight> rgb{};
+};
+using PreviewChannel = LatestValue<CameraPreview>;
+
 // Base velocity for a mobile base (B1), robot frame.
 struct BaseVelocity {
   double vx = 0.0;  // [m/s] forward

@@ -271,6 +271,18 @@ TargetChannel* Pipeline::enable_target_channel() {
   return target_channel_.get();
 }
 
+PreviewChannel* Pipeline::enable_camera_preview(int exo_side, Nanos interval) {
+  const auto e = static_cast<std::size_t>(exo_side);
+  HandStage* stage = hands_[e].get();
+  if (stage == nullptr || (stage->settings().source != HandSource::video &&
+                           stage->settings().source != HandSource::camera)) {
+    return nullptr;
+  }
+  if (!preview_channels_[e]) preview_channels_[e] = std::make_unique<PreviewChannel>();
+  stage->set_preview_channel(preview_channels_[e].get(), interval);
+  return preview_channels_[e].get();
+}
+
 Status Pipeline::enable_tap(const TapOutputs& outputs) {
   if (!built_ || started_) return Status::error("tap: after build(), before start()");
   if (tap_) return Status::error("tap: already enabled");

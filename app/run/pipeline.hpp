@@ -57,6 +57,9 @@ class Pipeline {
   // stage's mapped targets and safety spheres. Call before start().
   RobotStateChannel* enable_console_state_channel(int robot_side);
   TargetChannel* enable_target_channel();
+  // The console's camera view: exoskeleton arm `exo_side`'s tracked frames, subsampled, with
+  // their landmarks, at most one per `interval`; null for a scripted hand. Before start().
+  PreviewChannel* enable_camera_preview(int exo_side, Nanos interval);
   // For the recorder's exoskeleton and hand streams and the gRPC stream: adds the TapStage as
   // the control loop's last stage. Once, after build(), before start().
   Status enable_tap(const TapOutputs& outputs);
@@ -141,6 +144,7 @@ class Pipeline {
   std::array<std::unique_ptr<RobotStateChannel>, 2> state_channels_;
   std::array<std::unique_ptr<RobotStateChannel>, 2> console_state_channels_;
   std::unique_ptr<TargetChannel> target_channel_;
+  std::array<std::unique_ptr<PreviewChannel>, 2> preview_channels_;
   std::array<std::unique_ptr<ExoStage>, 2> exo_;
   std::array<std::unique_ptr<HandStage>, 2> hands_;
   std::unique_ptr<MotionStage> motion_;

@@ -119,6 +119,7 @@ std::string WebBridge::state_json() {
   }
   out += ']';
   scene_.append_json(out);
+  cameras_.append_json(out);
   key(out, "faults");
   out += '[';
   const AppFaults& faults = pipeline_.faults();

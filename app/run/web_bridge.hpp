@@ -13,6 +13,7 @@
 
 #include "app/run/live_figures.hpp"
 #include "app/run/run_control.hpp"
+#include "app/run/web_cameras.hpp"
 #include "app/run/web_scene.hpp"
 #include "firmware_like/clock.hpp"
 #include "pipeline/web/web_server.hpp"
@@ -29,7 +30,11 @@ class WebBridge final : public web::WebHandler {
   // The same thread, with Pipeline::sample_live_figures(): what the latency plots show.
   void publish_figures(const LiveFigures& figures);
   // After pipeline.build(), before start(): the 3D view's robot arms, targets and spheres.
-  Status enable_scene() { return scene_.attach(pipeline_); }
+  // and the wrist cameras' previews with their landmarks.
+  Status enable_scene() {
+    cameras_.attach(pipeline_);
+    return scene_.attach(pipeline_);
+  }
   std::string state_json() override;
   web::WebReply control(const std::string& action, const std::string& argument) override;
 
@@ -41,6 +46,7 @@ class WebBridge final : public web::WebHandler {
   std::string line_;
   LiveFigures figures_;
   WebScene scene_;  // console thread (state_json) once attached
+  WebCameras cameras_;
 };
 
 }  // namespace ace::app

@@ -1,5 +1,6 @@
 // The console page: renders each state message from /ws and sends the buttons' controls.
 import { controlRequest, socketUrl, view } from './console_model.mjs';
+import { Cameras } from './cameras.js';
 import { Plots } from './plots.js';
 import { sceneArms } from './scene_model.mjs';
 import { createSceneView } from './scene_view.js';
@@ -7,6 +8,7 @@ import { createSceneView } from './scene_view.js';
 const token = new URLSearchParams(window.location.search).get('token') ?? '';
 const $ = (id) => document.getElementById(id);
 const plots = new Plots($('latency-plot'), $('latency-legend'), $('loop-plot'), $('loop-legend'));
+const cameras = new Cameras($('cameras'));
 let sceneView = null;
 createSceneView($('scene-view'), $('scene-note')).then((v) => { sceneView = v; });
 
@@ -43,6 +45,7 @@ function render(state) {
   rows($('robots').tBodies[0], v.robots, ['arm', 'sent', 'state']);
   rows($('faults').tBodies[0], v.faults, ['name', 'now', 'message']);
   plots.update(state);
+  cameras.update(state);
   const arms = sceneArms(state.scene);
   rows($('scene-joints').tBodies[0], arms.map((a) => ({ arm: a.arm, joints: a.jointText || 'not measured yet' })),
     ['arm', 'joints']);

@@ -25,8 +25,9 @@ function fail(message) {
 // A step that never settles (a page too busy to answer the driver) must fail the test, not end
 // it quietly when nothing is left to wait for.
 let finished = false;
+let step = 'start';
 const watchdog = setTimeout(() => {
-  console.error('browser test: no progress for 120 s (the page or the driver hung)');
+  console.error(`browser test: not done after 120 s, hung at: ${step}`);
   process.exit(1);
 }, 120000);
 process.on('exit', (code) => {
@@ -35,6 +36,71 @@ process.on('exit', (code) => {
     process.exitCode = 1;
   }
 });
+
+// Ends a run and waits for it, unless it already ended (its exit event then came and went).
+async function stopRun(run) {
+  if (run.exitCode !== null || run.signalCode !== null) return;
+  const exited = new Promise((r) => run.once('exit', r));
+  run.kill('SIGTERM');
+  await exited;
+}
+
+// `ace run ... --web 127.0.0.1:0`: the child and the console's address once it printed it.
+async function startRun(args) {
+  const run = spawn(ace, ['run', '--web', '127.0.0.1:0', ...args], { stdio: ['ignore', 'pipe', 'pipe'] });
+  let output = '';
+  run.stdout.on('data', (d) => { output += d; });
+  run.stderr.on('data', (d) => { output += d; });
+  const url = await new Promise((resolve, reject) => {
+    const timer = setTimeout(() => reject(new Error(`no console URL:\n${output}`)), 15000);
+    run.stdout.on('data', () => {
+      const m = output.match(/console on (http:\/\/\S+)/);
+      if (m) { clearTimeout(timer); resolve(m[1]); }
+    });
+  });
+  return { run, url };
+}
+
+// A run on the reference hand video: the right camera's frame drawn with its 21 landmarks.
+async function cameraCheck(browser) {
+  const video = 'test/data/reference/media/human_hand_video.mp4';
+  if (!existsSync(video) || !existsSync('build/models/hand_landmark_full.tflite')) {
+    return 'camera view not checked (no reference video or hand models)';
+  }
+  const { run, url } = await startRun(['--video', video, '--no-keys', '--quiet', '--no-gesture', '--duration', '30']);
+  try {
+    const page = await browser.newPage();
+    await page.setViewport({ width: 1100, height: 820 });
+    await page.goto(url, { waitUntil: 'load' });
+    await page.waitForFunction(() => {
+      const c = document.querySelector('#camera-right canvas');
+      return c && c.dataset.landmarks === '21' && Number(c.dataset.frame) >= 2;
+    }, { timeout: 20000 }).catch(() => fail('the right camera never showed a frame with 21 landmarks'));
+    const { lit, red, blue } = await page.$eval('#camera-right canvas', (c) => {
+      const ctx = c.getContext('2d');
+      const d = ctx.getImageData(0, 0, c.width, c.height).data;
+      let n = 0;
+      for (let i = 0; i < d.length; i += 4) if (d[i] + d[i + 1] + d[i + 2] > 60) ++n;
+      const [x, y] = c.dataset.palm.split(',').map(Number);
+      const palm = ctx.getImageData(x - 2, y - 2, 5, 5).data;
+      let r = 0, b = 0;
+      for (let i = 0; i < palm.length; i += 4) { r += palm[i]; b += palm[i + 2]; }
+      return { lit: n / (c.width * c.height), red: r, blue: b };
+    });
+    if (lit < 0.2) fail(`the camera canvas is mostly dark (${(100 * lit).toFixed(0)}% lit)`);
+    // Skin at the palm the landmarks locate: more red than blue, which a JPEG with its channels
+    // swapped would turn round.
+    if (!(red > 1.15 * blue)) fail(`the camera's colours look swapped at the palm (red ${red}, blue ${blue})`);
+    const caption = await page.$eval('#camera-right figcaption', (e) => e.textContent);
+    if (caption !== 'right: video, hand found') fail(`camera caption: ${caption}`);
+    const panel = await page.$('#cameras-panel');
+    await panel.screenshot({ path: join(shots, 'console-camera.png') });
+    await page.close();
+    return 'camera view with 21 landmarks';
+  } finally {
+    await stopRun(run);
+  }
+}
 
 async function main() {
   let puppeteer;
@@ -83,6 +149,7 @@ async function main() {
     const text = (id) => page.$eval(`#${id}`, (e) => e.textContent);
     const api = async () => (await fetch(`${url}api/state`)).json();
 
+    step = 'the first checks of the page';
     // What the page shows is what the run reports.
     let state = await api();
     if ((await text('platform')) !== state.platform) fail('platform differs');
@@ -95,6 +162,7 @@ async function main() {
     if (!(shownSent > 0 && shownSent <= state.robots[0].commands_sent)) fail('commands sent differ');
     const shownFaults = await page.$$eval('#faults tbody tr td:first-child', (t) => t.map((e) => e.textContent));
     for (const f of shownFaults) if (!state.faults.some((g) => g.name === f)) fail(`fault ${f} not in the run`);
+    step = 'the plots';
     // The plots: a line per latency channel the run reports and the control loop's rate, drawn.
     await page.waitForFunction(() => Number(document.getElementById('latency-plot').dataset.series) >= 2 &&
       Number(document.getElementById('loop-plot').dataset.series) >= 1, { timeout: 10000 });
@@ -115,12 +183,22 @@ async function main() {
       if (lit < 500) fail(`the ${id} canvas is blank (${lit} pixels drawn)`);
     }
     // The rate shown is of a message between the two polls; a loaded machine moves it by tens
-    // of per cent from one 100 ms period to the next.
-    const rateShown = await text('loop-legend');
-    const after = (await api()).loops.control.rate_hz;
-    const hz = Number(rateShown.match(/control ([0-9.]+) Hz/)?.[1]);
-    const [low, high] = [Math.min(state.loops.control.rate_hz, after), Math.max(state.loops.control.rate_hz, after)];
-    if (!(hz >= 0.6 * low && hz <= 1.4 * high)) fail(`control rate shown ${rateShown}, the run reports ${low}..${high}`);
+    // of per cent from one 100 ms period to the next, so a few tries may be needed to catch two
+    // neighbouring periods alike.
+    let rateShown = '';
+    let rates = [];
+    for (let attempt = 0; attempt < 10; ++attempt) {
+      const before = (await api()).loops.control.rate_hz;
+      rateShown = await text('loop-legend');
+      const after = (await api()).loops.control.rate_hz;
+      const hz = Number(rateShown.match(/control ([0-9.]+) Hz/)?.[1]);
+      rates = [before, after];
+      if (hz >= 0.8 * Math.min(before, after) && hz <= 1.2 * Math.max(before, after)) break;
+      rates = null;
+      await new Promise((r) => setTimeout(r, 150));
+    }
+    if (!rates) fail(`control rate shown ${rateShown}, never within 20% of the run's in ten tries`);
+    step = 'the 3D view';
     // The 3D view: drawn by WebGL (pixels other than the background, some in the left arm's
     // colour), one entry per robot arm the run reports.
     await page.waitForFunction(() => Number(document.body.dataset.sceneFrames ?? 0) >= 3, { timeout: 10000 })
@@ -147,8 +225,14 @@ async function main() {
       if (!a.measured || a.points.length !== a.joints.length + 2) fail(`arm ${a.arm}: ${a.points.length} points for ${a.joints.length} joints`);
       if (!(a.sphere.radius > 0)) fail(`arm ${a.arm} has no safety sphere`);
     }
+    // The simulated rig's hands are scripted: each camera says so.
+    const captions = await page.$$eval('#cameras figcaption', (t) => t.map((e) => e.textContent));
+    if (captions.length !== state.cameras.length || !captions.every((c) => c.endsWith('no camera (scripted hand)'))) {
+      fail(`camera captions: ${captions.join(' | ')}`);
+    }
     await page.screenshot({ path: join(shots, 'console-running.png'), fullPage: true });
 
+    step = 'the episode from the buttons';
     // An episode from the page's buttons, on disk afterwards.
     await page.type('#task', 'stack cups');
     await page.click('#task-form button');
@@ -162,6 +246,7 @@ async function main() {
     if (!existsSync(join(dir, 'eps', episode))) fail(`${episode} is not on disk`);
     if ((await text('rec-outcome')) !== 'success') fail('outcome not shown');
 
+    step = 'the e-stop';
     // The e-stop: click -> both robot arms latched, as the run reports it.
     const t0 = Date.now();
     await page.click('#estop');
@@ -191,14 +276,15 @@ async function main() {
     await page.screenshot({ path: join(shots, 'console-estopped.png'), fullPage: true });
     if (external.length) fail(`the page fetched from elsewhere: ${external.join(' ')}`);
     if (errors.length) fail(`page errors: ${errors.join('; ')}`);
+    step = 'the camera view';
+    const camera = await cameraCheck(browser);
     console.log(`browser test: ok, episode ${episode} on disk, e-stop click -> latched in the ` +
       `backend (the server's reply) ${clickMs} ms, robot stopped as seen by a state poll within ` +
-      `${stoppedMs} ms, screenshots in ${shots}/`);
+      `${stoppedMs} ms, ${camera}, screenshots in ${shots}/`);
     finished = true;
   } finally {
     if (browser) await browser.close();
-    run.kill('SIGTERM');
-    await new Promise((r) => run.once('exit', r));
+    await stopRun(run);
     rmSync(dir, { recursive: true, force: true });
   }
 }

@@ -3,7 +3,7 @@
 import js from './node_modules/@eslint/js/src/index.js';
 
 const browser = { window: 'readonly', document: 'readonly', WebSocket: 'readonly', fetch: 'readonly',
-  URLSearchParams: 'readonly', setTimeout: 'readonly', console: 'readonly', performance: 'readonly' };
+  URLSearchParams: 'readonly', Image: 'readonly', setTimeout: 'readonly', console: 'readonly', performance: 'readonly' };
 const node = { process: 'readonly', console: 'readonly', setTimeout: 'readonly', URL: 'readonly',
   clearTimeout: 'readonly', Buffer: 'readonly' };
 
