@@ -34,6 +34,38 @@ struct HandFrame {
 using HandMsg = Stamped<HandFrame>;
 using HandChannel = LatestValue<HandMsg>;
 
+// Each robot arm's mapped target and its safety sphere, in the robot root frame, as the
+// control loop last computed them: for observers off the loop (the console's 3D view).
+struct TargetSnapshot {
+  struct Arm {
+    bool active = false;          // enabled and mapped this cycle
+    bool outside_sphere = false;  // projected onto the sphere
+    std::array<double, 3> position{};
+    std::array<double, 9> rotation{};  // column-major
+    std::array<double, 3> sphere_center{};
+    double sphere_radius = 0.0;
+  };
+  std::array<Arm, 2> arm{};  // by robot side
+  bool started = false;
+  Nanos stamp = 0;
+};
+using TargetChannel = LatestValue<TargetSnapshot>;
+
+// A small copy of a wrist camera's newest tracked frame and its 21 landmarks, for observers
+// off the vision loop (the console). The loop fills it at a bounded rate by subsampling.
+struct CameraPreview {
+  static constexpr int kMaxWidth = 192;
+  static constexpr int kMaxHeight = 144;
+  int width = 0;  // of the copy
+  int height = 0;
+  Nanos capture = 0;
+  std::uint64_t frame = 0;            // counts previews written
+  bool present = false;               // the tracker found a hand
+  std::array<float, 42> landmarks{};  // x, y of each landmark as a fraction of the image
+  std::array<std::uint8_t, 3 * kMaxWidth * kMaxHeight> rgb{};
+};
+using PreviewChannel = LatestValue<CameraPreview>;
+
 // Base velocity for a mobile base (B1), robot frame.
 struct BaseVelocity {
   double vx = 0.0;  // [m/s] forward

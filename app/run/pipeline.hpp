@@ -20,6 +20,7 @@
 #include "app/run/exo_stage.hpp"
 #include "app/run/hand_stage.hpp"
 #include "app/run/latency.hpp"
+#include "app/run/live_figures.hpp"
 #include "app/run/logged_backend.hpp"
 #include "app/run/messages.hpp"
 #include "app/run/motion_stage.hpp"
@@ -52,6 +53,13 @@ class Pipeline {
   // For observers outside the loops (the renderer): each enabled robot arm publishes its
   // measured state every control cycle; null for a disabled arm. Call before start().
   RobotStateChannel* enable_state_channel(int robot_side);
+  // The console's own: the same states in a second channel (one reader each), and the motion
+  // stage's mapped targets and safety spheres. Call before start().
+  RobotStateChannel* enable_console_state_channel(int robot_side);
+  TargetChannel* enable_target_channel();
+  // The console's camera view: exoskeleton arm `exo_side`'s tracked frames, subsampled, with
+  // their landmarks, at most one per `interval`; null for a scripted hand. Before start().
+  PreviewChannel* enable_camera_preview(int exo_side, Nanos interval);
   // For the recorder's exoskeleton and hand streams and the gRPC stream: adds the TapStage as
   // the control loop's last stage. Once, after build(), before start().
   Status enable_tap(const TapOutputs& outputs);
@@ -73,6 +81,9 @@ class Pipeline {
 
   // One status line (no newline), allocation-free.
   void format_status(char* out, std::size_t size, double elapsed_s) noexcept;
+  // The console's plots: loop rates and the latency channels' newest and peak values. Same
+  // thread as format_status() and after it (it reuses the control snapshot that one read).
+  LiveFigures sample_live_figures() noexcept;
   void print_summary(std::FILE* out);
   Status write_telemetry(const std::string& path, double duration_s) const;
 
@@ -131,6 +142,9 @@ class Pipeline {
   std::array<std::unique_ptr<CommandRing>, 2> command_rings_;
   std::unique_ptr<SentCommandRing> record_ring_;
   std::array<std::unique_ptr<RobotStateChannel>, 2> state_channels_;
+  std::array<std::unique_ptr<RobotStateChannel>, 2> console_state_channels_;
+  std::unique_ptr<TargetChannel> target_channel_;
+  std::array<std::unique_ptr<PreviewChannel>, 2> preview_channels_;
   std::array<std::unique_ptr<ExoStage>, 2> exo_;
   std::array<std::unique_ptr<HandStage>, 2> hands_;
   std::unique_ptr<MotionStage> motion_;
@@ -142,6 +156,9 @@ class Pipeline {
   std::array<std::unique_ptr<Loop>, 2> vision_;  // [1]: the vision loop ([0] unused for now)
   std::unique_ptr<Executive> executive_;
   LoopSnapshot control_snapshot_{};
+  double control_rate_hz_ = 0.0;
+  LoopSnapshot vision_snapshot_{};
+  double vision_rate_hz_ = 0.0;
   const Loop* first_vision_loop() const noexcept;
   Status set_thread_plan();
   bool built_ = false;
