@@ -6,6 +6,7 @@
 // robot emulator received them.
 
 #include <stdlib.h>
+#include <unistd.h>
 
 #include <array>
 #include <chrono>
@@ -20,7 +21,11 @@
 #include "app/run/pipeline.hpp"
 #include "app/run/rehearsal.hpp"
 #include "app/run/run_config.hpp"
+#include "app/run/run_control.hpp"
+#include "app/run/web_bridge.hpp"
+#include "firmware_like/data_path.hpp"
 #include "firmware_like/stop_signal.hpp"
+#include "pipeline/web/web_server.hpp"
 
 namespace ace::cmd {
 
@@ -28,6 +33,10 @@ namespace {
 
 constexpr cli::Option kOptions[] = {
     {"duration", "SECONDS", "how long the rehearsal runs", "5"},
+    {"web", "[HOST:]PORT",
+     "serve the operator console during the rehearsal proper, as `ace run --web` does (this "
+     "machine only)",
+     nullptr},
 };
 
 int fail(const std::string& message, int code) {
@@ -36,13 +45,34 @@ int fail(const std::string& message, int code) {
 }
 
 // The pipeline against the emulators until `seconds` pass, a stop is requested, or (with
-// `until_refused`) every robot arm has been sent commands or refused its enable.
-Status run_pass(const app::RunConfig& config, double seconds, bool until_refused,
-                app::Pipeline& p) {
+// `until_refused`) every robot arm has been sent commands or refused its enable. With `web`, the
+// operator console serves it meanwhile (the same page and controls as `ace run --web`).
+Status run_pass(const app::RunConfig& config, double seconds, bool until_refused, app::Pipeline& p,
+                const std::string* web = nullptr) {
   if (Status s = p.build(config); !s) return s;
+  app::RunControl control(p, nullptr);
+  app::WebBridge bridge(p, control);
+  web::WebServer server;
+  if (web != nullptr) {
+    web::WebOptions o;
+    if (Status s = web::parse_web_address(*web, o); !s) return s;
+    o.root = resolve_data_path("app/web");
+    if (access((o.root + "/index.html").c_str(), R_OK) != 0) {
+      return Status::error("--web: the console's page is missing (" + o.root + "/index.html)");
+    }
+    if (Status s = bridge.enable_scene(); !s) return s;
+    if (Status s = server.start(o, bridge); !s) return Status::error("--web: " + s.message());
+  }
   if (Status s = p.start(); !s) return s;
+  if (server.running()) {
+    std::printf("ace rehearse: console on %s\n", server.url().c_str());
+    std::fflush(stdout);
+  }
   p.request_start();
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto end = t0 + std::chrono::duration<double>(seconds);
+  auto next_line = t0;
+  char line[1024];
   while (std::chrono::steady_clock::now() < end && !stop_requested() && !p.failed()) {
     bool all = true;
     for (int r = 0; r < 2; ++r) {
@@ -50,8 +80,16 @@ Status run_pass(const app::RunConfig& config, double seconds, bool until_refused
       if (s != nullptr && s->sent() == 0 && s->enable_refusal().count == 0) all = false;
     }
     if (until_refused && all) break;
+    const auto now = std::chrono::steady_clock::now();
+    if (server.running() && now >= next_line) {
+      p.format_status(line, sizeof line, std::chrono::duration<double>(now - t0).count());
+      bridge.publish_status_line(line);
+      bridge.publish_figures(p.sample_live_figures());
+      next_line = now + std::chrono::milliseconds(100);
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
+  server.stop();
   p.stop();
   return Status::ok();
 }
@@ -128,7 +166,9 @@ int rehearse(int argc, char** argv, int first) {
 
   // Pass 2: the rehearsal proper.
   app::Pipeline p;
-  if (Status s = run_pass(config, duration, false, p); !s) return fail(s.message(), 1);
+  const std::string web = args.get("web");
+  if (Status s = run_pass(config, duration, false, p, args.has("web") ? &web : nullptr); !s)
+    return fail(s.message(), 1);
   p.print_summary(stdout);
   const std::vector<app::Rehearsal::Received> received = rig.received();
   rig.stop();

@@ -32,9 +32,9 @@ namespace ace::app_test {
 
 class RunChild {
  public:
-  // words: the arguments after "ace run".
+  // words: the arguments after "ace run" (or after "ace <command>": run or rehearse).
   // False when the child could not be created.
-  bool start(std::vector<std::string> words, bool pty) {
+  bool start(std::vector<std::string> words, bool pty, const std::string& command = "run") {
     const std::string binary = own_ace_binary();
     std::fflush(stdout);
     std::fflush(stderr);
@@ -56,7 +56,7 @@ class RunChild {
     }
     if (pid_ < 0) return false;
     if (pid_ == 0) {
-      std::vector<std::string> all{"ace", "run"};
+      std::vector<std::string> all{"ace", command};
       all.insert(all.end(), words.begin(), words.end());
       std::vector<char*> argv;
       for (auto& w : all) argv.push_back(w.data());
@@ -67,7 +67,9 @@ class RunChild {
         setenv("ASAN_OPTIONS", "detect_leaks=0", 0);
         execv(binary.c_str(), argv.data());  // returns only on failure
       }
-      const int rc = ace::cmd::run(static_cast<int>(all.size()), argv.data(), 2);
+      const int rc = command == "rehearse"
+                         ? ace::cmd::rehearse(static_cast<int>(all.size()), argv.data(), 2)
+                         : ace::cmd::run(static_cast<int>(all.size()), argv.data(), 2);
       std::fflush(stdout);
       std::fflush(stderr);
       _exit(rc);

@@ -352,6 +352,39 @@ TEST(RunWeb, OtherInterfacesNeedTheExplicitFlagAndAToken) {
   }
 }
 
+TEST(RunWeb, TheConsoleServesARehearsedHardwareConfiguration) {
+  // configs/xarm7_ability-hw.yaml against its emulators (real wire backends): the page's state
+  // shows both robot arms commanded and the 3D scene, and its e-stop stops them.
+  app_test::RunChild child;
+  CHECK_TRUE(child.start({"configs/xarm7_ability-hw.yaml", "--duration", "8", "--web", "0"}, false,
+                         "rehearse"));
+  CHECK_TRUE(child.wait_for("console on http://127.0.0.1:", 30));
+  CHECK_TRUE(child.wait_for("/\n", 2));
+  const std::string& out = child.output();
+  const int port = std::atoi(out.c_str() + out.find("console on http://127.0.0.1:") + 28);
+  CHECK_TRUE(port > 0);
+  std::string state;
+  bool commanded = false;
+  for (int i = 0; i < 100 && !commanded; ++i) {
+    state = web_test::get(port, "/api/state").body;
+    commanded = state.find("\"scene\"") != std::string::npos &&
+                state.find("\"commands_sent\":0,") == std::string::npos &&
+                state.find("\"arm\":\"left\",\"commands_sent\":") != std::string::npos &&
+                state.find("\"arm\":\"right\",\"commands_sent\":") != std::string::npos;
+    if (!commanded) sleep_ms(50);
+  }
+  CHECK_TEXT(commanded, state.c_str());
+  CHECK_EQUAL(200, web_test::post_control(port, "estop").status);
+  bool stopped = false;
+  for (int i = 0; i < 100 && !stopped; ++i) {
+    state = web_test::get(port, "/api/state").body;
+    stopped = state.find("\"estopped\":true") != std::string::npos;
+    if (!stopped) sleep_ms(50);
+  }
+  CHECK_TEXT(stopped, state.c_str());
+  child.wait_exit(30);
+}
+
 TEST(RunWeb, AnEpisodeStartedAndStoppedFromTheConsoleIsOnDisk) {
   ace::recorder::test::TempDir dir;
   app_test::RunChild child;
