@@ -3,6 +3,7 @@
 // what happened and what the pipeline did. Raised and cleared lock-free from any loop; a
 // latched copy keeps short faults for the summary (the same scheme as the executive's word).
 
+#include <array>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
@@ -47,8 +48,12 @@ class AppFaults {
     return std::uint32_t{1} << static_cast<unsigned>(f);
   }
   void raise(AppFault f) noexcept {
-    active_.fetch_or(bit(f), std::memory_order_relaxed);
+    const std::uint32_t before = active_.fetch_or(bit(f), std::memory_order_relaxed);
     latched_.fetch_or(bit(f), std::memory_order_relaxed);
+    // One more occurrence when the bit goes from clear to set (raised each cycle while it lasts).
+    if ((before & bit(f)) == 0) {
+      counts_[static_cast<std::size_t>(f)].fetch_add(1, std::memory_order_relaxed);
+    }
   }
   void clear(AppFault f) noexcept { active_.fetch_and(~bit(f), std::memory_order_relaxed); }
   void set(AppFault f, bool on) noexcept { on ? raise(f) : clear(f); }
@@ -56,10 +61,15 @@ class AppFaults {
   bool latched(AppFault f) const noexcept { return (latched_bits() & bit(f)) != 0; }
   std::uint32_t active_bits() const noexcept { return active_.load(std::memory_order_relaxed); }
   std::uint32_t latched_bits() const noexcept { return latched_.load(std::memory_order_relaxed); }
+  // How many times the fault began (clear to set) since the start.
+  std::uint32_t count(AppFault f) const noexcept {
+    return counts_[static_cast<std::size_t>(f)].load(std::memory_order_relaxed);
+  }
 
  private:
   std::atomic<std::uint32_t> active_{0};
   std::atomic<std::uint32_t> latched_{0};
+  std::array<std::atomic<std::uint32_t>, static_cast<std::size_t>(AppFault::Count)> counts_{};
 };
 
 // Comma-separated names of the set bits ("none"), truncated to fit; allocation-free.

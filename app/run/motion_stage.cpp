@@ -251,7 +251,10 @@ void MotionStage::step(const CycleInfo& cycle) noexcept {
     telemetry_[Latency::ik].record(now, monotonic_now() - i0);
     c.ik_unreachable = result.status == ik::IkStatus::kUnreachable;
     c.outside_sphere = t.outside_sphere;
-    if (t.outside_sphere) ++outside_sphere_;
+    if (t.outside_sphere) {
+      outside_sphere_.store(outside_sphere_.load(std::memory_order_relaxed) + 1,
+                            std::memory_order_relaxed);
+    }
     outside = outside || t.outside_sphere;
     unreachable = unreachable || c.ik_unreachable;
     c.command.arm_count = static_cast<std::uint8_t>(solver.dof());

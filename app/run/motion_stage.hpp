@@ -62,7 +62,10 @@ class MotionStage final : public Stage {
   // The observer seam: every cycle's mapped targets and safety spheres go to this channel
   // when set (before start).
   void set_target_channel(TargetChannel* channel) noexcept { targets_ = channel; }
-  std::uint64_t outside_sphere_cycles() const noexcept { return outside_sphere_; }
+  // Any thread (relaxed): the console shows it while the loop runs.
+  std::uint64_t outside_sphere_cycles() const noexcept {
+    return outside_sphere_.load(std::memory_order_relaxed);
+  }
   bool started() const noexcept { return started_.load(std::memory_order_relaxed); }
   // Tracking began on request_start() (the s key, --no-gesture, gRPC), not on the gesture.
   bool started_on_request() const noexcept {
@@ -95,7 +98,7 @@ class MotionStage final : public Stage {
   std::atomic<bool> started_{false};
   std::atomic<bool> started_on_request_{false};
   bool start_requested_ = false;  // loop thread: a request reached the mapper
-  std::uint64_t outside_sphere_ = 0;
+  std::atomic<std::uint64_t> outside_sphere_{0};
   Nanos last_start_ = 0;
   TargetChannel* targets_ = nullptr;
   // Per mode and robot arm: the safety sphere in the robot root frame (centre, radius).

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "app/run/app_faults.hpp"
+#include "app/run/fault_sites.hpp"
 #include "app/run/json_out.hpp"
 #include "app/run/pipeline.hpp"
 #include "pipeline/web/web_request.hpp"
@@ -130,6 +131,8 @@ std::string WebBridge::state_json() {
     out += '{';
     field(out, "name", std::string(app_fault_name(fault)));
     field(out, "active", faults.active(fault));
+    field(out, "count", std::uint64_t{faults.count(fault)});
+    field(out, "where", fault_sites(pipeline_, fault));
     field(out, "message", std::string(app_fault_message(fault)));
     out += '}';
   }

@@ -43,7 +43,7 @@ function render(state) {
   $('rec-task').textContent = v.recTask;
   $('status-line').textContent = v.statusLine;
   rows($('robots').tBodies[0], v.robots, ['arm', 'sent', 'state']);
-  rows($('faults').tBodies[0], v.faults, ['name', 'now', 'message']);
+  rows($('faults').tBodies[0], v.faults, ['name', 'now', 'count', 'where', 'message']);
   plots.update(state);
   cameras.update(state);
   const arms = sceneArms(state.scene);

@@ -28,6 +28,8 @@ export function view(state) {
     faults: (state.faults ?? []).map((f) => ({
       name: f.name,
       now: f.active ? 'active' : 'seen',
+      count: String(f.count ?? 0),
+      where: f.where || '(the run as a whole)',
       message: f.message,
     })),
   };

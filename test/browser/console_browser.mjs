@@ -273,6 +273,15 @@ async function main() {
         fail(`arm ${a} joints: page ${pageJoints[a]}, run ${runJoints[a].map((q) => q.toFixed(2))}`);
       }
     }
+    // The e-stop fault, counted once, names both arms it stopped.
+    await page.waitForFunction(() => [...document.querySelectorAll('#faults tbody tr')]
+      .some((r) => r.cells[0].textContent === 'estop'), { timeout: 5000 });
+    const estopRow = await page.$$eval('#faults tbody tr', (rows) => rows
+      .map((r) => [...r.cells].map((c) => c.textContent)).find((c) => c[0] === 'estop'));
+    if (estopRow[2] !== '1' || !estopRow[3].includes('robot left: stopped') ||
+        !estopRow[3].includes('robot right: stopped')) {
+      fail(`the e-stop fault row: ${estopRow.join(' | ')}`);
+    }
     await page.screenshot({ path: join(shots, 'console-estopped.png'), fullPage: true });
     if (external.length) fail(`the page fetched from elsewhere: ${external.join(' ')}`);
     if (errors.length) fail(`page errors: ${errors.join('; ')}`);

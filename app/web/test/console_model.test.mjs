@@ -17,7 +17,7 @@ const state = {
   },
   robots: [{ arm: 'left', commands_sent: 4100, stopped: false, estop_latched: false },
     { arm: 'right', commands_sent: 4099, stopped: true, estop_latched: true }],
-  faults: [{ name: 'hand_lost', active: true, message: 'no hand in view' },
+  faults: [{ name: 'hand_lost', active: true, count: 3, where: '', message: 'no hand in view' },
     { name: 'exo_stale', active: false, message: 'exoskeleton data is stale' }],
 };
 
@@ -36,6 +36,8 @@ test('view shows every field of a state message', () => {
   assert.deepEqual(v.robots, [{ arm: 'left', sent: '4100', state: 'running' },
     { arm: 'right', sent: '4099', state: 'e-stop' }]);
   assert.deepEqual(v.faults.map((f) => `${f.name}:${f.now}`), ['hand_lost:active', 'exo_stale:seen']);
+  assert.equal(v.faults[0].count, '3');
+  assert.equal(v.faults[0].where, '(the run as a whole)');
 });
 
 test('view of an empty message does not throw and says what is unknown', () => {
