@@ -98,6 +98,7 @@ std::string WebBridge::state_json() {
   field(out, "state", std::string(state_name(s.state)));
   field(out, "episode", s.episode_path);
   field(out, "outcome", std::string(recorder::to_string(s.outcome)));
+  field(out, "seconds", s.episode_seconds);
   field(out, "recorded", s.episodes_recorded);
   field(out, "pending", s.requests_pending);
   field(out, "frames_written", s.frames_written);

@@ -38,6 +38,7 @@ function render(state) {
   $('rec-state').textContent = v.recState;
   $('rec-episode').textContent = v.recEpisode;
   $('rec-outcome').textContent = v.recOutcome;
+  $('rec-duration').textContent = v.recDuration;
   $('rec-recorded').textContent = v.recRecorded;
   $('rec-frames').textContent = v.recFrames;
   $('rec-task').textContent = v.recTask;

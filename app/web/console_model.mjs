@@ -16,6 +16,7 @@ export function view(state) {
     recState: rec.state ?? 'off',
     recEpisode: episode,
     recOutcome: rec.outcome ?? 'unknown',
+    recDuration: rec.state === 'recording' ? formatSeconds(rec.seconds ?? 0) : '-',
     recRecorded: String(rec.recorded ?? 0),
     recFrames: `${rec.frames_written ?? 0} written, ${rec.frames_dropped ?? 0} dropped`,
     recTask: rec.task || '(as started)',

@@ -27,6 +27,7 @@ struct ControlStatus {
   std::uint64_t frames_dropped = 0;
   bool estopped = false;
   std::string task;
+  double episode_seconds = 0.0;  // how long the current episode has recorded (0: none running)
 };
 
 class ControlHandler {

@@ -1,5 +1,6 @@
 #include "pipeline/grpc/recorder_control.hpp"
 
+#include "firmware_like/clock.hpp"
 #include "pipeline/recorder/metadata_text.hpp"
 
 #include <utility>
@@ -27,6 +28,9 @@ ControlStatus RecorderControl::status() {
   s.episodes_recorded = e.recorded;
   s.requests_pending = e.pending;
   s.message = e.message;
+  if (e.state == recorder::EpisodeState::Recording && e.started > 0) {
+    s.episode_seconds = static_cast<double>(monotonic_now() - e.started) * 1e-9;
+  }
   add_counts(e.control, s);
   add_counts(e.exo, s);
   add_counts(e.hand, s);

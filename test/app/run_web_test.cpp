@@ -407,6 +407,13 @@ TEST(RunWeb, AnEpisodeStartedAndStoppedFromTheConsoleIsOnDisk) {
   }
   CHECK_TRUE(recording);
   sleep_ms(500);
+  {
+    // How long the episode has recorded: at least the half second just waited.
+    const std::string rec = web_test::get(port, "/api/state").body;
+    const std::size_t sec = rec.find("\"seconds\":");
+    CHECK_TEXT(sec != std::string::npos, rec.c_str());
+    CHECK_TEXT(std::atof(rec.c_str() + sec + 10) >= 0.45, rec.c_str());
+  }
   CHECK_EQUAL(200, web_test::post_control(port, "mark_success").status);
   CHECK_EQUAL(200, web_test::post_control(port, "stop_episode").status);
   bool saved = false;

@@ -13,7 +13,7 @@ const state = {
   estopped: false,
   recording: {
     state: 'recording', episode: '/data/eps/episode_3.hdf5', outcome: 'success', recorded: 3,
-    pending: 0, frames_written: 1200, frames_dropped: 2, task: 'stack cups', message: '',
+    pending: 0, frames_written: 1200, frames_dropped: 2, task: 'stack cups', message: '', seconds: 12.5,
   },
   robots: [{ arm: 'left', commands_sent: 4100, stopped: false, estop_latched: false },
     { arm: 'right', commands_sent: 4099, stopped: true, estop_latched: true }],
@@ -23,6 +23,8 @@ const state = {
 
 test('view shows every field of a state message', () => {
   const v = view(state);
+  assert.equal(v.recDuration, '12.5 s');
+  assert.equal(view({ recording: { state: 'idle', seconds: 0 } }).recDuration, '-');
   assert.equal(v.platform, 'xarm7_ability');
   assert.equal(v.tracking, 'tracking');
   assert.equal(v.mode, 'mirror');
