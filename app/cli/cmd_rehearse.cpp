@@ -6,7 +6,6 @@
 // robot emulator received them.
 
 #include <stdlib.h>
-#include <unistd.h>
 
 #include <array>
 #include <chrono>
@@ -18,12 +17,12 @@
 
 #include "app/cli/cli.hpp"
 #include "app/cli/commands.hpp"
+#include "app/cli/web_console.hpp"
 #include "app/run/pipeline.hpp"
 #include "app/run/rehearsal.hpp"
 #include "app/run/run_config.hpp"
 #include "app/run/run_control.hpp"
 #include "app/run/web_bridge.hpp"
-#include "firmware_like/data_path.hpp"
 #include "firmware_like/stop_signal.hpp"
 #include "pipeline/web/web_server.hpp"
 
@@ -54,14 +53,8 @@ Status run_pass(const app::RunConfig& config, double seconds, bool until_refused
   app::WebBridge bridge(p, control);
   web::WebServer server;
   if (web != nullptr) {
-    web::WebOptions o;
-    if (Status s = web::parse_web_address(*web, o); !s) return s;
-    o.root = resolve_data_path("app/web");
-    if (access((o.root + "/index.html").c_str(), R_OK) != 0) {
-      return Status::error("--web: the console's page is missing (" + o.root + "/index.html)");
-    }
     if (Status s = bridge.enable_scene(); !s) return s;
-    if (Status s = server.start(o, bridge); !s) return Status::error("--web: " + s.message());
+    if (Status s = start_console(*web, false, "", bridge, server); !s) return s;
   }
   if (Status s = p.start(); !s) return s;
   if (server.running()) {

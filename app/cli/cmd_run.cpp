@@ -16,6 +16,7 @@
 #include "app/cli/cli.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/demo_rig.hpp"
+#include "app/cli/web_console.hpp"
 #include "app/run/pipeline.hpp"
 #include "app/run/record_bridge.hpp"
 #include "app/run/render_bridge.hpp"
@@ -331,17 +332,8 @@ Status apply_ros2_options(const cli::Args& args, app::Ros2Settings& r) {
 
 // The console server of --web: loopback unless --web-remote, a token where it is required.
 Status start_web(const cli::Args& args, app::WebBridge& bridge, web::WebServer& server) {
-  web::WebOptions o;
-  if (Status s = web::parse_web_address(args.get("web"), o); !s) return s;
-  o.remote = args.has("web-remote");
-  o.token = args.has("web-token") ? args.get("web-token") : "";
-  o.root = resolve_data_path("app/web");
-  if (access((o.root + "/index.html").c_str(), R_OK) != 0) {
-    return Status::error("--web: the console's page is missing (" + o.root +
-                         "/index.html; run from the checkout or make install)");
-  }
-  if (Status s = server.start(o, bridge); !s) return Status::error("--web: " + s.message());
-  return Status::ok();
+  return start_console(args.get("web"), args.has("web-remote"),
+                       args.has("web-token") ? args.get("web-token") : "", bridge, server);
 }
 
 // Acts on one operator key; returns false for a key that means nothing.

@@ -13,7 +13,7 @@ const char* const kSideName[2] = {"left", "right"};
 
 }  // namespace
 
-ros2::RosTopicsConfig ros_topics_config(const Pipeline& pipeline) {
+ros2::RosTopicsConfig ros_topics_config(Pipeline& pipeline) {
   const RunConfig& c = pipeline.config();
   ros2::RosTopicsConfig t;
   t.ros_namespace = c.ros2.ros_namespace;
@@ -24,9 +24,8 @@ ros2::RosTopicsConfig ros_topics_config(const Pipeline& pipeline) {
   t.diagnostics_hz = c.ros2.diagnostics_hz;
   t.estop_topic = c.ros2.estop;
   t.hardware_id = c.platform;
-  auto& p = const_cast<Pipeline&>(pipeline);
   for (int r = 0; r < 2; ++r) {
-    const RobotStage* stage = p.robot_stage(r);
+    const RobotStage* stage = pipeline.robot_stage(r);
     if (stage == nullptr) continue;
     const robot::ChainConfig& chain = stage->chain_config();
     std::vector<std::string> names = arm_joint_names(c.arm[r], chain.arm_count);

@@ -13,7 +13,7 @@
 namespace ace::app {
 
 // The topics' configuration of a run (exposed for tests).
-ros2::RosTopicsConfig ros_topics_config(const Pipeline& pipeline);
+ros2::RosTopicsConfig ros_topics_config(Pipeline& pipeline);
 
 class RosBridge final : public ros2::RosRunSource {
  public:

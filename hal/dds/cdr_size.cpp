@@ -29,12 +29,11 @@ class CdrSizer {
     u32();
     for (std::uint32_t i = 0; i < s.length; ++i) f64();
   }
-  void quaternion() noexcept {
-    for (int i = 0; i < 4; ++i) f64();
+  void doubles(int n) noexcept {
+    for (int i = 0; i < n; ++i) f64();
   }
-  void vector3() noexcept {
-    for (int i = 0; i < 3; ++i) f64();
-  }
+  // A Pose or a Transform: three doubles (position or translation), then a quaternion.
+  void pose() noexcept { doubles(3 + 4); }
 
  private:
   std::size_t n_ = 0;
@@ -54,8 +53,7 @@ std::size_t joint_state(const ros::JointState& m) noexcept {
 std::size_t pose_stamped(const ros::PoseStamped& m) noexcept {
   CdrSizer z;
   z.header(m.header);
-  z.vector3();
-  z.quaternion();
+  z.pose();
   return z.size();
 }
 
@@ -63,10 +61,7 @@ std::size_t pose_array(const ros::PoseArray& m) noexcept {
   CdrSizer z;
   z.header(m.header);
   z.u32();
-  for (std::uint32_t i = 0; i < m.poses.length; ++i) {
-    z.vector3();
-    z.quaternion();
-  }
+  for (std::uint32_t i = 0; i < m.poses.length; ++i) z.pose();
   return z.size();
 }
 
@@ -77,8 +72,7 @@ std::size_t tf_message(const ros::TFMessage& m) noexcept {
     const ros::TransformStamped& t = m.transforms.buffer[i];
     z.header(t.header);
     z.string(t.child_frame_id);
-    z.vector3();
-    z.quaternion();
+    z.pose();
   }
   return z.size();
 }

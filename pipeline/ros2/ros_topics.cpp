@@ -176,7 +176,7 @@ void RosTopics::publish_cycle(Nanos now) noexcept {
   if (frames_->read_new(frame_)) have_frame_ = true;
   if (have_frame_) publish_state(offset);
   if (now >= next_diagnostics_) {
-    publish_diagnostics(offset);
+    publish_diagnostics(now, offset);
     next_diagnostics_ = now + diagnostics_period_;
   }
   const std::uint64_t n = cycles_.fetch_add(1, std::memory_order_relaxed) + 1;
@@ -221,11 +221,8 @@ void RosTopics::publish_state(Nanos offset) noexcept {
   if (tf_.message().transforms.length > 0) write(tf_writer_, &tf_.message());
 }
 
-void RosTopics::publish_diagnostics(Nanos offset) noexcept {
-  timespec mono{};
-  clock_gettime(CLOCK_MONOTONIC, &mono);
-  diagnostics_.begin(
-      ros_time(static_cast<Nanos>(mono.tv_sec) * kNanosPerSecond + mono.tv_nsec, offset));
+void RosTopics::publish_diagnostics(Nanos now, Nanos offset) noexcept {
+  diagnostics_.begin(ros_time(now, offset));
   source_->describe(diagnostics_);
   write(diagnostics_writer_, &diagnostics_.message());
 }

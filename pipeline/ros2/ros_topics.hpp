@@ -103,7 +103,7 @@ class RosTopics {
                      const void* largest);
   void write(dds::Writer& w, const void* sample) noexcept;
   void publish_state(Nanos realtime_offset) noexcept;
-  void publish_diagnostics(Nanos realtime_offset) noexcept;
+  void publish_diagnostics(Nanos now, Nanos realtime_offset) noexcept;
   void take_estop() noexcept;
   void run() noexcept;
 

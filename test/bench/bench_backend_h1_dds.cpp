@@ -27,11 +27,6 @@
 #include "test/dds_interop/peer_child.hpp"
 
 namespace {
-ace::Nanos thread_cpu() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<ace::Nanos>(ts.tv_sec) * ace::kNanosPerSecond + ts.tv_nsec;
-}
 std::string ace_binary() {
   char self[4096];
   const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
@@ -39,10 +34,6 @@ std::string ace_binary() {
   std::string path(self, static_cast<std::size_t>(n));
   for (int up = 0; up < 2; ++up) path.resize(path.rfind('/'));
   return path + "/bin/ace";
-}
-double percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
 }
 constexpr int kRoundTrips = 5000;
 
@@ -93,7 +84,7 @@ int lowstate_player(int domain) {
     }
   }
   std::printf("player: n %zu p50 %.3f p99 %.3f\n", rtt_us.size(), bench::median(rtt_us),
-              percentile(rtt_us, 0.99));
+              bench::percentile(rtt_us, 0.99));
   return 0;
 }
 
@@ -235,16 +226,16 @@ int main(int argc, char** argv) {
     error_us.push_back(static_cast<double>(woke - deadline) * 1e-3);
     t.arm[0] = 0.0005 * (k % 200);
     link.set_targets(1, t);
-    const Nanos before = thread_cpu();
+    const Nanos before = bench::thread_cpu_ns();
     link.cycle(woke);
-    cpu_us.push_back(static_cast<double>(thread_cpu() - before) * 1e-3);
+    cpu_us.push_back(static_cast<double>(bench::thread_cpu_ns() - before) * 1e-3);
   }
   const double elapsed = static_cast<double>(clock.now() - start) * 1e-9;
   const double rate = static_cast<double>(link.counters().commands - commands_before) / elapsed;
   bench::emit(kBench, "cycle_cpu_p50", bench::median(cpu_us), "us");
-  bench::emit(kBench, "cycle_cpu_p99", percentile(cpu_us, 0.99), "us");
+  bench::emit(kBench, "cycle_cpu_p99", bench::percentile(cpu_us, 0.99), "us");
   bench::emit(kBench, "achieved_rate", rate, "Hz");
-  bench::emit(kBench, "period_error_p99", percentile(error_us, 0.99), "us");
+  bench::emit(kBench, "period_error_p99", bench::percentile(error_us, 0.99), "us");
   link.stop();
   kill(emu, SIGINT);
   waitpid(emu, nullptr, 0);

@@ -6,6 +6,8 @@
 //
 // Header-only: the build treats every test/bench/bench_*.cpp as a benchmark main.
 
+#include <time.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -89,6 +91,20 @@ inline double median(std::vector<double> values) {
   const double lower =
       *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid));
   return 0.5 * (lower + upper);
+}
+
+// The value at fraction p (0..1) of the sorted values, lower index (NaN when there are none).
+inline double percentile(std::vector<double> values, double p) {
+  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(values.begin(), values.end());
+  return values[static_cast<std::size_t>(p * static_cast<double>(values.size() - 1))];
+}
+
+// The calling thread's CPU time [ns].
+inline long long thread_cpu_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<long long>(ts.tv_sec) * 1'000'000'000LL + ts.tv_nsec;
 }
 
 }  // namespace ace::bench

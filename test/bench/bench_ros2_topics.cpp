@@ -29,17 +29,6 @@ namespace {
 using namespace ace;
 constexpr const char* kBench = "ros2_topics";
 
-Nanos thread_cpu() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<Nanos>(ts.tv_sec) * kNanosPerSecond + ts.tv_nsec;
-}
-
-double percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
-}
-
 class QuietRun final : public ros2::RosRunSource {
  public:
   void describe(ros2::DiagnosticsMessage& out) noexcept override {
@@ -108,15 +97,15 @@ int publish_cost(int domain, double seconds) {
     deadline += 10 * kNanosPerMilli;
     clock.sleep_until(deadline);
     frames.write(busy_frame(clock.now(), k));
-    const Nanos before = thread_cpu();
+    const Nanos before = bench::thread_cpu_ns();
     topics.publish_cycle(clock.now());
-    cpu_us.push_back(static_cast<double>(thread_cpu() - before) * 1e-3);
+    cpu_us.push_back(static_cast<double>(bench::thread_cpu_ns() - before) * 1e-3);
   }
   std::printf("%s: %u readers matched, %llu refused, %llu pool misses\n", kBench, matched,
               static_cast<unsigned long long>(topics.refused()),
               static_cast<unsigned long long>(topics.pool_misses()));
   bench::emit(kBench, "publish_cpu_p50_us", bench::median(cpu_us), "us");
-  bench::emit(kBench, "publish_cpu_p99_us", percentile(cpu_us, 0.99), "us");
+  bench::emit(kBench, "publish_cpu_p99_us", bench::percentile(cpu_us, 0.99), "us");
   bench::emit(kBench, "samples_per_cycle",
               static_cast<double>(topics.writes() - writes_before) / cycles, "count");
   bench::emit(kBench, "allocations_after_warmup", static_cast<double>(topics.allocations()),
