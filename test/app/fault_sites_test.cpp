@@ -7,24 +7,19 @@
 
 #include "app/run/pipeline.hpp"
 #include "test/app/run_child.hpp"
+#include "test/common/owned_pipeline.hpp"
 
 #include <CppUTest/TestHarness.h>
-// After TestHarness.h, which it needs.
-#include <CppUTest/MemoryLeakWarningPlugin.h>
 
 using namespace ace;
 
 TEST_GROUP(FaultSites) {
-  // Whole-pipeline tests: plain new/delete (see safety_e2e_test.cpp); the pipeline is the
-  // group's, stopped in teardown.
-  std::unique_ptr<app::Pipeline> pipeline;
+  test_support::OwnedPipeline pipeline;
   void setup() override {
-    MemoryLeakWarningPlugin::saveAndDisableNewDeleteOverloads();
+    pipeline.begin();
   }
   void teardown() override {
-    if (pipeline) pipeline->stop();
-    pipeline.reset();
-    MemoryLeakWarningPlugin::restoreNewDeleteOverloads();
+    pipeline.end();
   }
 };
 
@@ -43,7 +38,6 @@ TEST(FaultSites, AnEStopNamesEveryArmItStopped) {
   app::RunConfig c = app::default_run_config();
   c.backend = app::BackendKind::sim;
   c.telemetry_file.clear();
-  pipeline = std::make_unique<app::Pipeline>();
   CHECK_TRUE(pipeline->build(c).is_ok());
   CHECK_TRUE(pipeline->start().is_ok());
   pipeline->request_start();

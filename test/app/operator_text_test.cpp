@@ -10,6 +10,7 @@
 
 #include "app/run/pipeline.hpp"
 #include "test/app/run_child.hpp"
+#include "test/common/owned_pipeline.hpp"
 
 #include <CppUTest/TestHarness.h>
 // After TestHarness.h, which it needs.
@@ -32,18 +33,14 @@ std::string summary_of(app::Pipeline& p) {
 
 }  // namespace
 
-// Whole-pipeline tests: plain new/delete (see safety_e2e_test.cpp). The pipeline belongs to
-// the group, so that teardown stops it even when a check failed midway.
+// Whole-pipeline tests: the pipeline is the group's (test/common/owned_pipeline.hpp).
 TEST_GROUP(OperatorText) {
-  std::unique_ptr<app::Pipeline> p;
+  test_support::OwnedPipeline p;
   void setup() override {
-    MemoryLeakWarningPlugin::saveAndDisableNewDeleteOverloads();
-    p = std::make_unique<app::Pipeline>();
+    p.begin();
   }
   void teardown() override {
-    if (p) p->stop();
-    p.reset();
-    MemoryLeakWarningPlugin::restoreNewDeleteOverloads();
+    p.end();
   }
 };
 

@@ -15,6 +15,7 @@
 #include "app/run/pipeline.hpp"
 #include "app/run/record_bridge.hpp"
 #include "test/app/run_child.hpp"
+#include "test/common/owned_pipeline.hpp"
 
 #include <CppUTest/TestHarness.h>
 // After TestHarness.h, which it needs.
@@ -38,7 +39,7 @@ app::RunConfig fast_rig(app::BackendKind backend = app::BackendKind::sim) {
 }
 
 struct Rig {
-  std::unique_ptr<app::Pipeline> p;
+  test_support::OwnedPipeline p;
   void start(const app::RunConfig& c) {
     const Status b = p->build(c);
     if (!b) FAIL(b.message().c_str());
@@ -94,21 +95,16 @@ const bool kXarmWarm = [] {
 
 }  // namespace
 
-// The emulators and mocks allocate on their own threads while CppUTest switches its per-test
-// accounting; their memory is checked by their own suites, so these whole-pipeline tests run
-// with plain new/delete. Allocations on the loop threads are still counted by the pipeline's
-// guard (allocations_after_start). The rig is the group's: a failed check leaves the test body
-// at once, and teardown still stops the pipeline and its emulators' threads.
+// The emulators and mocks allocate on their own threads: the rig's pipeline is the group's
+// (test/common/owned_pipeline.hpp), begun in setup and stopped in teardown even when a check
+// failed midway.
 TEST_GROUP(SafetyE2E) {
   Rig rig;
   void setup() override {
-    MemoryLeakWarningPlugin::saveAndDisableNewDeleteOverloads();
-    rig.p = std::make_unique<app::Pipeline>();
+    rig.p.begin();
   }
   void teardown() override {
-    if (rig.p) rig.p->stop();
-    rig.p.reset();
-    MemoryLeakWarningPlugin::restoreNewDeleteOverloads();
+    rig.p.end();
   }
 };
 

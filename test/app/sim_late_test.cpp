@@ -11,24 +11,19 @@
 #include "hal/dynamixel/emulator.hpp"
 #include "hal/dynamixel/emulator_motion.hpp"
 #include "test/app/run_child.hpp"
+#include "test/common/owned_pipeline.hpp"
 
 #include <CppUTest/TestHarness.h>
-// After TestHarness.h, which it needs.
-#include <CppUTest/MemoryLeakWarningPlugin.h>
 
 using namespace ace;
 
 TEST_GROUP(SimLate) {
-  // Whole-pipeline tests run with plain new/delete (their threads allocate while CppUTest
-  // switches its per-test accounting); the pipeline is a member so that teardown stops it.
-  std::unique_ptr<app::Pipeline> pipeline;
+  test_support::OwnedPipeline pipeline;
   void setup() override {
-    MemoryLeakWarningPlugin::saveAndDisableNewDeleteOverloads();
+    pipeline.begin();
   }
   void teardown() override {
-    if (pipeline) pipeline->stop();
-    pipeline.reset();
-    MemoryLeakWarningPlugin::restoreNewDeleteOverloads();
+    pipeline.end();
   }
 };
 
@@ -36,7 +31,6 @@ TEST(SimLate, ALateEmulatorIsSimLateNotABusFault) {
   app::RunConfig c = app::default_run_config();
   c.backend = app::BackendKind::sim;
   c.telemetry_file.clear();
-  pipeline = std::make_unique<app::Pipeline>();
   CHECK_TRUE(pipeline->build(c).is_ok());
   CHECK_TRUE(pipeline->start().is_ok());
   // 2.5 ms added to every reply of the right arm's emulator, as a loaded machine makes it:

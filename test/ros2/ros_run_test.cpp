@@ -12,11 +12,10 @@
 #include "app/run/ros_bridge.hpp"
 #include "app/run/run_config.hpp"
 #include "hal/dds/ros2_types.hpp"
+#include "test/common/owned_pipeline.hpp"
 #include "test/common/skip.hpp"
 
 #include <CppUTest/TestHarness.h>
-// After TestHarness.h, which it needs.
-#include <CppUTest/MemoryLeakWarningPlugin.h>
 
 using namespace ace;
 namespace ros = ace::dds::ros;
@@ -46,24 +45,22 @@ app::RunConfig ros_rig() {
 
 }  // namespace
 
-// The pipeline and the bridge are members so that teardown stops their threads even when a
-// check failed midway. The pipeline's threads allocate while CppUTest switches its per-test
-// accounting: whole-pipeline tests run with plain new/delete (as test/app's do).
+// The pipeline (test/common/owned_pipeline.hpp) and the bridge are the group's, so that
+// teardown stops their threads even when a check failed midway; the loop's tap writes into the
+// bridge's channel, so the loops stop before the bridge goes.
 TEST_GROUP(RosRun) {
-  std::unique_ptr<app::Pipeline> pipeline;
+  test_support::OwnedPipeline pipeline;
   std::unique_ptr<app::RosBridge> ros;
   void setup() override {
-    MemoryLeakWarningPlugin::saveAndDisableNewDeleteOverloads();
+    pipeline.begin();
   }
   void teardown() override {
     if (ros) ros->stop();
-    if (pipeline) pipeline->stop();
+    pipeline->stop();
     ros.reset();
-    pipeline.reset();
-    MemoryLeakWarningPlugin::restoreNewDeleteOverloads();
+    pipeline.end();
   }
   void start(const app::RunConfig& c) {
-    pipeline = std::make_unique<app::Pipeline>();
     const Status b = pipeline->build(c);
     CHECK_TEXT(b.is_ok(), b.message().c_str());
     ros = std::make_unique<app::RosBridge>(*pipeline);
