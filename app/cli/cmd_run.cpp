@@ -182,6 +182,10 @@ constexpr cli::Option kOptions[] = {
      nullptr},
     {"duration", "SECONDS", "stop after this long (0: until Ctrl-C)", "10"},
     {"rate", "HZ", "control loop rate (overrides loops.rate_hz)", nullptr},
+    {"vision-rate", "HZ",
+     "vision loops' rate, one per camera: the cameras' or videos' frame rate (overrides "
+     "loops.vision_rate_hz)",
+     nullptr},
     {"video", "PATH",
      "the right wrist camera is this video (or image folder), tracked by the hand tracker "
      "(models: scripts/fetch-models); it loops at its end, so --duration sets the run's length",
@@ -439,6 +443,13 @@ int run(int argc, char** argv, int first) {
     }
     config.rate_hz = rate;
     if (config.command_rate_hz > rate) config.command_rate_hz = rate;
+  }
+  if (args.has("vision-rate")) {
+    double rate = 0;
+    if (Status s = args.get_double("vision-rate", rate, 1.0, 1000.0); !s) {
+      return fail(s.message() + " [Hz]", 2);
+    }
+    config.vision_rate_hz = rate;
   }
   long fifo = 0, cpu = -1;
   if (args.has("fifo") && (!args.get_int("fifo", fifo) || fifo < 1 || fifo > 99)) {

@@ -72,6 +72,31 @@ class AppFaults {
   std::array<std::atomic<std::uint32_t>, static_cast<std::size_t>(AppFault::Count)> counts_{};
 };
 
+// A fault that several sites report, each from its own thread (the wrist cameras): active while
+// any site has it, so one camera's recovery never clears the other's loss. A site sets only its
+// own bit; the fault bit follows the mask.
+class FaultSiteMask {
+ public:
+  void set(AppFaults& faults, AppFault f, unsigned site, bool on) noexcept {
+    const std::uint32_t b = std::uint32_t{1} << site;
+    if (on) {
+      sites_.fetch_or(b, std::memory_order_relaxed);
+      faults.raise(f);
+      return;
+    }
+    if ((sites_.fetch_and(~b, std::memory_order_relaxed) & ~b) != 0) return;  // another has it
+    faults.clear(f);
+    // Another site may have raised it between the two steps: it must stay on.
+    if (sites_.load(std::memory_order_relaxed) != 0) faults.raise(f);
+  }
+  bool has(unsigned site) const noexcept {
+    return (sites_.load(std::memory_order_relaxed) >> site & 1u) != 0;
+  }
+
+ private:
+  std::atomic<std::uint32_t> sites_{0};
+};
+
 // Comma-separated names of the set bits ("none"), truncated to fit; allocation-free.
 std::size_t format_app_faults(std::uint32_t bits, char* out, std::size_t size) noexcept;
 

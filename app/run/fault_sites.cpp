@@ -62,6 +62,20 @@ std::string robot_sites(Pipeline& p, AppFault fault) {
   return out;
 }
 
+std::string camera_sites(Pipeline& p) {
+  std::string out;
+  for (int e = 0; e < 2; ++e) {
+    const HandStage* h = p.hand_stage(e);
+    if (h == nullptr || h->feeder() == nullptr) continue;
+    const std::uint64_t lost = h->feeder()->losses();
+    if (lost == 0) continue;
+    add(out, std::string("camera ") + kSides[e] + ": lost " + std::to_string(lost) +
+                 (lost == 1 ? " time" : " times") +
+                 (h->feeder()->camera_lost() ? ", lost now" : ""));
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string fault_sites(Pipeline& pipeline, AppFault fault) {
@@ -76,6 +90,8 @@ std::string fault_sites(Pipeline& pipeline, AppFault fault) {
     case AppFault::RobotState:
     case AppFault::EStop:
       return robot_sites(pipeline, fault);
+    case AppFault::CameraLost:
+      return camera_sites(pipeline);
     case AppFault::SphereClamped:
       return "mapping: " + std::to_string(pipeline.motion().outside_sphere_cycles()) +
              " cycles projected onto the sphere";

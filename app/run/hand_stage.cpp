@@ -97,7 +97,7 @@ void HandStage::fill(HandFrame& f) noexcept {
 
 void HandStage::publish(HandMsg& msg, Nanos cycle_start, Nanos capture) noexcept {
   msg.payload.processed = monotonic_now();
-  telemetry_[Latency::hand_stage].record(cycle_start, msg.payload.processed - capture);
+  telemetry_[config_.latency].record(cycle_start, msg.payload.processed - capture);
   out_.write(msg);
 }
 
@@ -111,8 +111,12 @@ void HandStage::step(const CycleInfo& cycle) noexcept {
     }
     // Lost now, or lost and back since the last cycle: either way this cycle shows it.
     const std::uint64_t losses = feeder_->losses();
-    if (config_.faults != nullptr)
-      config_.faults->set(AppFault::CameraLost, feeder_->camera_lost() || losses != losses_seen_);
+    const bool lost = feeder_->camera_lost() || losses != losses_seen_;
+    if (config_.faults != nullptr && config_.lost_cameras != nullptr) {
+      config_.lost_cameras->set(*config_.faults, AppFault::CameraLost, config_.camera_site, lost);
+    } else if (config_.faults != nullptr) {
+      config_.faults->set(AppFault::CameraLost, lost);
+    }
     losses_seen_ = losses;
     step_tracked();
   } else {

@@ -47,6 +47,10 @@ struct HandStageConfig {
   int threads = 1;              // inference threads of the tracker
   bool custom_models = false;   // skip the model files' SHA-256 check
   AppFaults* faults = nullptr;  // camera_lost goes here (optional)
+  // Where this camera reports camera_lost among the run's cameras (with `faults`).
+  FaultSiteMask* lost_cameras = nullptr;
+  unsigned camera_site = 0;
+  Latency latency = Latency::hand_right;  // this camera's own channel: one thread records each
   hand::HandSide tracked_side = hand::HandSide::kRight;
   int ring_capacity = 6;  // frames: 5 queued (167 ms at 30 fps) while the vision loop is held up
 };

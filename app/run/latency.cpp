@@ -54,8 +54,10 @@ const char* latency_name(Latency l) noexcept {
       return "command";
     case Latency::encoder_to_command:
       return "encoder_to_command";
-    case Latency::hand_stage:
-      return "hand_stage";
+    case Latency::hand_left:
+      return "hand_left";
+    case Latency::hand_right:
+      return "hand_right";
     case Latency::camera_to_hand_command:
       return "camera_to_hand_command";
     case Latency::Count:

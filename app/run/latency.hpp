@@ -78,7 +78,8 @@ enum class Latency : std::uint8_t {
   ik,                      // IK of one arm
   command,                 // safety chain + backend send, one arm
   encoder_to_command,      // encoder reply -> robot command sent
-  hand_stage,              // camera frame -> keypoints and retargeted joints
+  hand_left,               // left camera frame -> keypoints and retargeted joints
+  hand_right,              // the same for the right camera (each camera has its own thread)
   camera_to_hand_command,  // camera capture -> hand or gripper command sent
   Count
 };

@@ -27,7 +27,7 @@ struct LiveLatencyFigure {
 
 struct LiveFigures {
   LiveLoopFigures control;
-  LiveLoopFigures vision;  // the first camera's loop; absent without cameras
+  std::array<LiveLoopFigures, 2> vision;  // each exoskeleton arm's camera loop, if it has one
   std::array<LiveLatencyFigure, static_cast<std::size_t>(Latency::Count)> latency{};
 };
 

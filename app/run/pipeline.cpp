@@ -101,6 +101,9 @@ Status Pipeline::build_exo(int e) {
     h.custom_models = config_.hand_custom_models;
     h.faults = &faults_;
     h.tracked_side = e == 0 ? hand::HandSide::kLeft : hand::HandSide::kRight;
+    h.latency = e == 0 ? Latency::hand_left : Latency::hand_right;
+    h.camera_site = static_cast<unsigned>(e);
+    h.lost_cameras = &lost_cameras_;
     hand_channels_[static_cast<std::size_t>(e)] = std::make_unique<HandChannel>();
     hands_[static_cast<std::size_t>(e)] =
         std::make_unique<HandStage>(h, *hand_channels_[static_cast<std::size_t>(e)], *telemetry_);
@@ -217,25 +220,19 @@ Status Pipeline::build(const RunConfig& config) {
     }
   }
   if (Status s = executive_->add(*control_); !s) return s;
-  // One vision loop for both cameras, on its own thread below the control loop. (A loop per
-  // camera needs per-camera latency channels first: the hand stages share the telemetry's.)
-  bool vision_used = false;
+  // A vision loop per camera, each on its own thread below the control loop: a slow tracker
+  // drops its own camera's frames and never delays the other camera.
   for (int s = 0; s < 2; ++s) {
     auto& h = hands_[static_cast<std::size_t>(s)];
     if (!h) continue;
-    auto& loop = vision_[1];
-    if (!loop) {
-      LoopConfig vc;
-      vc.name = "vision";
-      vc.period = period_of(config_.vision_rate_hz);
-      vc.thread_class = rt::ThreadClass::kVision;
-      loop = std::make_unique<Loop>(vc, clock_, &loop_faults_);
-    }
+    auto& loop = vision_[static_cast<std::size_t>(s)];
+    LoopConfig vc;
+    vc.name = s == 0 ? "vision_left" : "vision_right";
+    vc.period = period_of(config_.vision_rate_hz);
+    vc.thread_class = rt::ThreadClass::kVision;
+    loop = std::make_unique<Loop>(vc, clock_, &loop_faults_);
     if (Status st = loop->add(*h); !st) return st;
-    vision_used = true;
-  }
-  if (vision_used) {
-    if (Status st = executive_->add(*vision_[1]); !st) return st;
+    if (Status st = executive_->add(*loop); !st) return st;
   }
   built_ = true;
   return Status::ok();
@@ -489,14 +486,15 @@ LiveLoopFigures loop_figures(const LoopSnapshot& s, double rate_hz) {
 LiveFigures Pipeline::sample_live_figures() noexcept {
   LiveFigures f;
   f.control = loop_figures(control_snapshot_, control_rate_hz_);
-  if (Loop* vision = vision_loop(); vision != nullptr) {
-    const LoopSnapshot previous = vision_snapshot_;
-    if (vision->snapshots().read_new(vision_snapshot_) && previous.stamp != 0 &&
-        vision_snapshot_.stamp > previous.stamp) {
-      vision_rate_hz_ = static_cast<double>(vision_snapshot_.cycles - previous.cycles) * 1e9 /
-                        static_cast<double>(vision_snapshot_.stamp - previous.stamp);
+  for (std::size_t s = 0; s < vision_.size(); ++s) {
+    if (!vision_[s]) continue;
+    const LoopSnapshot previous = vision_snapshots_[s];
+    if (vision_[s]->snapshots().read_new(vision_snapshots_[s]) && previous.stamp != 0 &&
+        vision_snapshots_[s].stamp > previous.stamp) {
+      vision_rates_hz_[s] = static_cast<double>(vision_snapshots_[s].cycles - previous.cycles) *
+                            1e9 / static_cast<double>(vision_snapshots_[s].stamp - previous.stamp);
     }
-    f.vision = loop_figures(vision_snapshot_, vision_rate_hz_);
+    f.vision[s] = loop_figures(vision_snapshots_[s], vision_rates_hz_[s]);
   }
   for (std::size_t i = 0; i < f.latency.size(); ++i) {
     LatencyChannel& c = (*telemetry_)[static_cast<Latency>(i)];

@@ -2,7 +2,7 @@
 // The whole teleoperation pipeline of `ace run`, assembled from a RunConfig:
 //
 //   control loop (rate_hz):  exo left -> exo right -> motion (mapper + IK) -> robot left/right
-//   vision loop (camera rate): hand left -> hand right (keypoints + retargeting)
+//   vision loops (camera rate), one per camera: hand left | hand right (keypoints + retargeting)
 //
 // joined by rings (wrist poses, commands) and latest-value channels (hands). build() creates
 // everything, including the in-process emulators and mocks of the simulated rig; start()
@@ -94,6 +94,10 @@ class Pipeline {
   Loop& control_loop() noexcept { return *control_; }
   // The first camera's vision loop (right, else left); nullptr without cameras.
   Loop* vision_loop() noexcept { return const_cast<Loop*>(first_vision_loop()); }
+  // Exoskeleton arm `exo_side`'s own vision loop; nullptr without a hand stage there.
+  Loop* vision_loop(int exo_side) noexcept {
+    return vision_[static_cast<std::size_t>(exo_side)].get();
+  }
   std::uint64_t allocations_after_start() const noexcept;
   std::uint64_t ring_drops() const noexcept;
   dxl::Emulator* exo_emulator(int exo_side) noexcept {
@@ -153,12 +157,13 @@ class Pipeline {
   std::unique_ptr<RosTapStage> ros_tap_;
   std::array<char, 160> record_status_{};
   std::unique_ptr<Loop> control_;
-  std::array<std::unique_ptr<Loop>, 2> vision_;  // [1]: the vision loop ([0] unused for now)
+  std::array<std::unique_ptr<Loop>, 2> vision_;  // per exoskeleton arm's camera
   std::unique_ptr<Executive> executive_;
   LoopSnapshot control_snapshot_{};
   double control_rate_hz_ = 0.0;
-  LoopSnapshot vision_snapshot_{};
-  double vision_rate_hz_ = 0.0;
+  std::array<LoopSnapshot, 2> vision_snapshots_{};
+  std::array<double, 2> vision_rates_hz_{};
+  FaultSiteMask lost_cameras_;
   const Loop* first_vision_loop() const noexcept;
   Status set_thread_plan();
   bool built_ = false;

@@ -44,7 +44,8 @@ void figures_json(std::string& out, const LiveFigures& f) {
   key(out, "loops");
   out += '{';
   loop_object(out, "control", f.control);
-  loop_object(out, "vision", f.vision);
+  loop_object(out, "vision_left", f.vision[0]);
+  loop_object(out, "vision_right", f.vision[1]);
   out += '}';
   key(out, "latency");
   out += '[';

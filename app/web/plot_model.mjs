@@ -14,7 +14,8 @@ export const LATENCY_LABELS = Object.freeze({
   mapping: 'mapping',
   ik: 'IK',
   command: 'command',
-  hand_stage: 'hand stage',
+  hand_left: 'hand left',
+  hand_right: 'hand right',
 });
 
 /** The series one state message adds, by name: each latency channel's peak, the loops. */

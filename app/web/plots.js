@@ -91,7 +91,7 @@ export class Plots {
   }
 
   drawLoops(now, state) {
-    const rates = ['control_hz', 'vision_hz'].filter((n) => this.history.points(n).length);
+    const rates = ['control_hz', 'vision_left_hz', 'vision_right_hz'].filter((n) => this.history.points(n).length);
     const { ctx, width, height } = sized(this.loops.canvas);
     const max = axisMax(rates.map((n) => this.history.points(n)), 0.02);
     frame(ctx, width, height, [0, 0.25, 0.5, 0.75, 1].map((f) => [f, f === 0 ? `${max} Hz` : '']));

@@ -10,20 +10,13 @@
 #include <cerrno>
 #include <cstring>
 
+#include "firmware_like/fd_wait.hpp"
 #include "hal/serial/termios2_rate.hpp"
 
 namespace ace::serial {
 namespace {
 
 constexpr int kRateMismatch = -1;
-
-int poll_ms_until(std::int64_t deadline_ns) {
-  const std::int64_t left = deadline_ns - monotonic_ns();
-  if (left <= 0) return 0;
-  // Round up so a sub-millisecond remainder still waits instead of spinning.
-  const std::int64_t ms = (left + 999'999) / 1'000'000;
-  return ms > 60'000 ? 60'000 : static_cast<int>(ms);
-}
 
 // Standard rates go through the classic termios constants so other tools (stty, glibc's
 // cfgetospeed) read them back as usual; any other rate uses termios2 BOTHER.
@@ -239,7 +232,7 @@ IoResult SerialPort::write_all(std::span<const std::uint8_t> bytes,
       return {done, is_loss(errno) ? IoError::kPortLost : IoError::kSystem};
     }
     pollfd p{fd_, POLLOUT, 0};
-    const int r = ::poll(&p, 1, poll_ms_until(deadline_ns));
+    const int r = poll_until(&p, 1, deadline_ns);
     if (r == 0) return {done, IoError::kTimeout};
     if (r > 0 && (p.revents & (POLLHUP | POLLERR | POLLNVAL))) return {done, IoError::kPortLost};
   }
@@ -250,7 +243,7 @@ IoResult SerialPort::read_some(std::span<std::uint8_t> out, std::int64_t deadlin
   if (fd_ < 0) return {0, IoError::kNotOpen};
   for (;;) {
     pollfd p{fd_, POLLIN, 0};
-    const int r = ::poll(&p, 1, poll_ms_until(deadline_ns));
+    const int r = poll_until(&p, 1, deadline_ns);
     if (r < 0) {
       if (errno == EINTR) continue;
       last_errno_ = errno;

@@ -11,17 +11,14 @@
 #include <cerrno>
 #include <cstring>
 
+#include "firmware_like/fd_wait.hpp"
+
 namespace ace::xarm::tcp {
 
 namespace {
 void set_nodelay(int fd) noexcept {
   const int one = 1;
   (void)::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
-}
-
-int poll_ms(Nanos timeout) noexcept {
-  if (timeout <= 0) return 0;
-  return static_cast<int>((timeout + kNanosPerMilli - 1) / kNanosPerMilli);
 }
 
 std::string where(const std::string& host, std::uint16_t port) {
@@ -52,7 +49,7 @@ int connect_to(const std::string& host, std::uint16_t port, Nanos timeout, robot
     pollfd p{fd, POLLOUT, 0};
     const Nanos deadline = monotonic_now() + timeout;
     do {
-      rc = ::poll(&p, 1, poll_ms(deadline - monotonic_now()));
+      rc = poll_until(&p, 1, deadline);
     } while (rc < 0 && errno == EINTR);
     if (rc == 0) {
       ::close(fd);
@@ -141,7 +138,7 @@ bool wait_readable(int fd, Nanos timeout) noexcept {
   pollfd p{fd, POLLIN, 0};
   const Nanos deadline = monotonic_now() + timeout;
   for (;;) {
-    const int rc = ::poll(&p, 1, poll_ms(deadline - monotonic_now()));
+    const int rc = poll_until(&p, 1, deadline);
     if (rc > 0) return true;
     if (rc == 0) return false;
     if (errno != EINTR) return false;

@@ -176,6 +176,7 @@ TEST(ExoCalibrationLookup, NonFiniteCommandLineNumbersNameTheOptionAndBound) {
   STRCMP_CONTAINS("option --rate: 1e9 is out of range (accepted: 1 to 20000)", s.message().c_str());
   for (const char* bad : {"nan", "inf", "-1", "1e300"}) {
     CHECK_EQUAL(2, run_words({"--rate", bad}));
+    CHECK_EQUAL(2, run_words({"--vision-rate", bad}));
     CHECK_EQUAL(2, run_words({"--duration", bad}));
   }
 }

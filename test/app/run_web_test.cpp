@@ -186,14 +186,20 @@ TEST(RunWeb, TheStateCarriesTheLoopRatesAndEveryLatencyChannel) {
   p->stop();
   // The loops run at their configured rates (a loaded machine may miss some deadlines).
   const std::size_t control_at = state.find("\"control\":{");
-  const std::size_t vision_at = state.find("\"vision\":{");
-  CHECK_TRUE(control_at != std::string::npos && vision_at != std::string::npos);
+  CHECK_TRUE(control_at != std::string::npos);
   const double control_hz = number_after(state, "rate_hz", control_at);
-  const double vision_hz = number_after(state, "rate_hz", vision_at);
-  std::printf("\n  state: control %.1f Hz (configured %.0f), vision %.1f Hz (configured %.0f)\n",
-              control_hz, config.rate_hz, vision_hz, config.vision_rate_hz);
+  std::printf("\n  state: control %.1f Hz (configured %.0f)", control_hz, config.rate_hz);
   CHECK_TRUE(control_hz > 0.5 * config.rate_hz && control_hz < 1.05 * config.rate_hz);
-  CHECK_TRUE(vision_hz > 0.5 * config.vision_rate_hz && vision_hz < 1.05 * config.vision_rate_hz);
+  // Each scripted hand has its own vision loop.
+  for (const char* loop : {"\"vision_left\":{", "\"vision_right\":{"}) {
+    const std::size_t vision_at = state.find(loop);
+    CHECK_TEXT(vision_at != std::string::npos, loop);
+    const double vision_hz = number_after(state, "rate_hz", vision_at);
+    std::printf(", %s %.1f Hz (configured %.0f)", loop, vision_hz, config.vision_rate_hz);
+    CHECK_TEXT(vision_hz > 0.5 * config.vision_rate_hz && vision_hz < 1.05 * config.vision_rate_hz,
+               loop);
+  }
+  std::printf("\n");
   CHECK_TRUE(number_after(state, "overruns", control_at) >= 0);
   // Every channel of the simulated rig (exoskeleton, mapping, IK, commands, the scripted hand).
   for (int i = 0; i < static_cast<int>(app::Latency::Count); ++i) {

@@ -1,7 +1,8 @@
 // `ace run` with one camera per exoskeleton arm: each arm's hand stage gets its own feeder.
 // The right arm watches the reference hand video; the left arm an image folder of the same
-// frames mirrored, which shows a left hand. Both are tracked in one vision loop, each drives its
-// own robot hand, and the loops allocate nothing. Also: a camera device that is not there stops
+// frames mirrored, which shows a left hand. Each camera is tracked on its own vision loop (a
+// stalled one drops its own frames and never holds up the other), each drives its own robot
+// hand, and the loops allocate nothing. Also: a camera device that is not there stops
 // the start with a message that names the arm and the device.
 
 #if __has_include(<opencv2/videoio.hpp>) && __has_include(<opencv2/imgcodecs.hpp>)
@@ -44,6 +45,17 @@ int write_mirrored_frames(const std::string& video, const recorder::test::TempDi
   }
   return written;
 }
+
+// Holds its loop up for `stall` every cycle: a tracker far slower than its camera.
+class StallStage final : public Stage {
+ public:
+  explicit StallStage(std::chrono::milliseconds stall) : stall_(stall) {}
+  const char* name() const noexcept override { return "stall"; }
+  void step(const CycleInfo&) noexcept override { std::this_thread::sleep_for(stall_); }
+
+ private:
+  std::chrono::milliseconds stall_;
+};
 
 app::RunConfig two_camera_config() {
   app::RunConfig c = app::default_run_config();
@@ -104,6 +116,46 @@ TEST(TwoCameras, EachArmTracksItsOwnVideo) {
   }
   // Each robot hand got commands from its own camera's hand.
   CHECK(p->sim_arm(0)->commands() > 0);
+  CHECK(p->sim_arm(1)->commands() > 0);
+  LONGS_EQUAL(0, p->allocations_after_start());
+}
+
+TEST(TwoCameras, AStalledCameraLoopNeverHoldsUpTheOther) {
+  if (!video_run_possible("TwoCameras.AStalledCameraLoopNeverHoldsUpTheOther")) return;
+  app::RunConfig c = two_camera_config();
+  c.hand_source = app::HandSource::video;
+  c.hand_input[0].video = reference_video();
+  c.hand_input[1].video = reference_video();
+  auto p = std::make_unique<app::Pipeline>();
+  const Status b = p->build(c);
+  if (!b) FAIL(b.message().c_str());
+  // One loop, on its own thread, per camera.
+  CHECK(p->vision_loop(0) != nullptr && p->vision_loop(1) != nullptr);
+  CHECK(p->vision_loop(0) != p->vision_loop(1));
+  STRCMP_EQUAL("vision_left", p->vision_loop(0)->config().name);
+  STRCMP_EQUAL("vision_right", p->vision_loop(1)->config().name);
+  // The left loop is held up 400 ms every cycle: at most 8 of its cycles fit in the run.
+  StallStage stall(std::chrono::milliseconds(400));
+  CHECK(p->vision_loop(0)->add(stall).is_ok());
+  const Status s = p->start();
+  if (!s) FAIL(s.message().c_str());
+  p->request_start();
+  std::this_thread::sleep_for(std::chrono::milliseconds(3000));
+  p->stop();
+
+  const app::HandTrackingCounters& left = p->hand_stage(0)->tracking();
+  const app::HandTrackingCounters& right = p->hand_stage(1)->tracking();
+  const app::FrameFeederCounters left_feed = p->hand_stage(0)->feeder()->counters();
+  std::printf("\n  tracked left %llu (stalled), right %llu; left frames superseded %llu\n",
+              static_cast<unsigned long long>(left.frames),
+              static_cast<unsigned long long>(right.frames),
+              static_cast<unsigned long long>(left_feed.superseded));
+  CHECK(left.frames <= 9);
+  // Shared with the stalled loop the right camera would get as few; on its own it keeps pace
+  // with its camera (30 fps) as far as this machine's tracker allows.
+  CHECK(right.frames >= 2 * left.frames + 4);
+  // The stalled camera loses its old frames, counted, newest first: never a backlog.
+  CHECK(left_feed.superseded + left_feed.dropped > 0);
   CHECK(p->sim_arm(1)->commands() > 0);
   LONGS_EQUAL(0, p->allocations_after_start());
 }
