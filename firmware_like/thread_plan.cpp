@@ -126,6 +126,10 @@ ThreadPlan default_thread_plan(int cpus, int control_fifo) {
   return plan;
 }
 
+ThreadPlan flat_thread_plan() {
+  return ThreadPlan{};  // ClassPolicy's defaults: kNormal, nice 0, any CPU
+}
+
 bool parse_cpu_list(const std::string& text, int cpus, std::uint64_t& mask, std::string& error) {
   mask = 0;
   if (text.empty() || text == "any") return true;

@@ -59,6 +59,10 @@ struct ThreadPlan {
 // that priority for the control loop, 0 the best available (kBest), < 0 the normal policy.
 ThreadPlan default_thread_plan(int cpus, int control_fifo = 0);
 
+// No plan: every class SCHED_OTHER at nice 0 on any CPU, what a program gets that sets nothing
+// (`loops.thread_plan: flat`; the contention bench's "before").
+ThreadPlan flat_thread_plan();
+
 // "3", "1-2", "0,2-3" -> a mask; "" or "any" -> 0. False with `error` set on a malformed list or
 // a CPU beyond `cpus`.
 bool parse_cpu_list(const std::string& text, int cpus, std::uint64_t& mask, std::string& error);

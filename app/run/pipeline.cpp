@@ -150,7 +150,9 @@ Status Pipeline::build_robot_arm(int r) {
 // bridges start theirs after build()).
 Status Pipeline::set_thread_plan() {
   const int cpus = static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN));
-  rt::ThreadPlan plan = rt::default_thread_plan(cpus, config_.control_fifo_priority);
+  rt::ThreadPlan plan = config_.flat_thread_plan
+                            ? rt::flat_thread_plan()
+                            : rt::default_thread_plan(cpus, config_.control_fifo_priority);
   std::uint64_t mask = 0;
   std::string why;
   if (!config_.vision_cpus.empty()) {

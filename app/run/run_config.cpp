@@ -463,7 +463,7 @@ Status read_all(const YamlMap& root, RunConfig& c) {
   YamlMap loops;
   if (Status s = root.map("loops", loops); !s) return s;
   if (Status s = loops.check_keys({"rate_hz", "vision_rate_hz", "command_rate_hz", "fifo_priority",
-                                   "cpu", "spin_us", "vision_cpus", "other_cpus"});
+                                   "cpu", "spin_us", "vision_cpus", "other_cpus", "thread_plan"});
       !s)
     return s;
   for (Status s :
@@ -490,6 +490,9 @@ Status read_all(const YamlMap& root, RunConfig& c) {
   if (c.command_rate_hz > c.rate_hz) {
     return loops.error("command_rate_hz", "must not exceed rate_hz");
   }
+  std::string plan = c.flat_thread_plan ? "flat" : "planned";
+  if (Status s = loops.read_choice("thread_plan", plan, {"planned", "flat"}); !s) return s;
+  c.flat_thread_plan = plan == "flat";
 
   YamlMap exo;
   if (Status s = root.map("exo", exo); !s) return s;

@@ -166,6 +166,9 @@ struct RunConfig {
   // threads; "": the default for the machine's core count (firmware_like/thread_plan.hpp).
   std::string vision_cpus;
   std::string other_cpus;
+  // loops.thread_plan: "planned" (firmware_like/thread_plan.hpp) or "flat" (every thread at
+  // normal priority, no CPU sets: for comparison only, docs/executive.md).
+  bool flat_thread_plan = false;
   // The control loop busy-waits this last stretch before each deadline (docs/executive.md):
   // waking a sleeping core costs more than that on most boards and every virtual machine.
   double control_spin_us = 100.0;

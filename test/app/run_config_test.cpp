@@ -93,6 +93,17 @@ TEST(RunConfig, OutOfRangeAndMalformedValues) {
                   error_of("loops: {command_rate_hz: 5}\n").c_str());
   STRCMP_CONTAINS("key 'loops.command_rate_hz': must not exceed rate_hz",
                   error_of("loops: {rate_hz: 100, command_rate_hz: 200}\n").c_str());
+  STRCMP_CONTAINS("key 'loops.thread_plan'", error_of("loops: {thread_plan: fast}\n").c_str());
+  STRCMP_CONTAINS("planned, flat", error_of("loops: {thread_plan: fast}\n").c_str());
+}
+
+TEST(RunConfig, TheThreadPlanIsPlannedUnlessAskedFlat) {
+  app::RunConfig c = app::default_run_config();
+  CHECK_FALSE(c.flat_thread_plan);
+  CHECK_TRUE(app::parse_run_config("loops: {thread_plan: flat}\n", "flat.yaml", c).is_ok());
+  CHECK_TRUE(c.flat_thread_plan);
+  CHECK_TRUE(app::parse_run_config("loops: {thread_plan: planned}\n", "p.yaml", c).is_ok());
+  CHECK_FALSE(c.flat_thread_plan);
 }
 
 TEST(RunConfig, CrossKeyRules) {

@@ -73,6 +73,19 @@ TEST(ThreadPlan, TwoCoresPinNothingAndOrderTheClasses) {
   CHECK_EQUAL(15, p[ThreadClass::kRender].nice);
 }
 
+TEST(ThreadPlan, TheFlatPlanLeavesEveryThreadAtNormalPriority) {
+  const ThreadPlan p = flat_thread_plan();
+  for (const auto& c : p.classes) {
+    CHECK(c.policy == Policy::kNormal);
+    CHECK_EQUAL(0, c.nice);
+    CHECK_EQUAL(0u, c.cpu_mask);
+  }
+  set_thread_plan(p);
+  const Observed control = observe(ThreadClass::kControl);
+  CHECK_EQUAL(SCHED_OTHER, control.policy);
+  CHECK_EQUAL(0, control.nice);
+}
+
 TEST(ThreadPlan, FourAndEightCoresSplitTheCores) {
   // 4 cores: control 3, vision 1-2, the rest 0.
   ThreadPlan p = default_thread_plan(4);
