@@ -46,7 +46,7 @@ Status Executive::start() {
       if (loop.config().fifo_priority > 0) {
         report.priority = rt::set_fifo_priority(loop.config().fifo_priority);
       } else {
-        report.priority = rt::apply_thread_class(loop.config().thread_class);
+        report.priority = rt::apply_thread_class(loop.config().thread_class, loop.config().name);
       }
       if (loop.config().cpu >= 0) {
         report.affinity = rt::set_cpu_affinity(loop.config().cpu);

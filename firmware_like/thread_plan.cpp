@@ -178,7 +178,12 @@ ThreadPlan thread_plan() noexcept {
   return g_plan;
 }
 
-Result apply_thread_class(ThreadClass c) noexcept {
+Result apply_thread_class(ThreadClass c, const char* name) noexcept {
+  if (name != nullptr) {
+    char shortened[16];  // the kernel keeps 15 characters and the terminator
+    std::snprintf(shortened, sizeof shortened, "%s", name);
+    (void)pthread_setname_np(pthread_self(), shortened);
+  }
   const ClassPolicy p = thread_plan()[c];
   Result r;
   char what[96];

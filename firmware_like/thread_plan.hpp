@@ -71,9 +71,11 @@ bool parse_cpu_list(const std::string& text, int cpus, std::uint64_t& mask, std:
 void set_thread_plan(const ThreadPlan& plan) noexcept;
 ThreadPlan thread_plan() noexcept;
 
-// Applies `c`'s settings of the process plan to the calling thread. The result says what took
-// effect (or why not: SCHED_FIFO without the privilege falls back to the normal policy).
-Result apply_thread_class(ThreadClass c) noexcept;
+// Applies `c`'s settings of the process plan to the calling thread, and names it `name` (at
+// most 15 characters are kept; `top -H`, `ps -L` and debuggers show it) unless null. The result
+// says what took effect (or why not: SCHED_FIFO without the privilege falls back to the normal
+// policy).
+Result apply_thread_class(ThreadClass c, const char* name = nullptr) noexcept;
 
 // One line for the run's summary: "control=SCHED_FIFO 80 (CPU 3), vision=nice 5 (CPU 1-2), …".
 std::string describe(const ThreadPlan& plan);

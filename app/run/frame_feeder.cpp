@@ -147,7 +147,9 @@ Status FrameFeeder::start() {
   }
   running_.store(true, std::memory_order_release);
   thread_ = std::thread([this] {
-    (void)rt::apply_thread_class(rt::ThreadClass::kVision);
+    // "feed_hand_left": the camera's capture and decoding, beside its vision loop.
+    const std::string thread_name = "feed_" + name_;
+    (void)rt::apply_thread_class(rt::ThreadClass::kVision, thread_name.c_str());
     live_ ? run_live() : run();
   });
   return Status::ok();

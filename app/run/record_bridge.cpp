@@ -236,7 +236,7 @@ Status RecordBridge::start(Pipeline& pipeline, const RecordOptions& options, Tap
   ring_ = &pipeline.enable_recording();
   quit_.store(false);
   thread_ = std::thread([this] {
-    (void)rt::apply_thread_class(rt::ThreadClass::kRecorder);
+    (void)rt::apply_thread_class(rt::ThreadClass::kRecorder, "record");
     run();
   });
   return Status::ok();

@@ -143,7 +143,7 @@ void RenderBridge::run(std::vector<ArmView> arms, std::promise<Status> opened) {
   // Rendering competes with the loops for the CPU (llvmpipe rasterises on every core): the render
   // thread, and the rasteriser threads the GL context starts from it (they inherit the policy),
   // run only when nothing else wants the CPU.
-  (void)rt::apply_thread_class(rt::ThreadClass::kRender);
+  (void)rt::apply_thread_class(rt::ThreadClass::kRender, "render");
   const int tile_width = settings_.width / static_cast<int>(arms.size());
   for (ArmView& v : arms) {
     sim::RenderOptions o;

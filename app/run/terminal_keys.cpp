@@ -105,7 +105,7 @@ bool TerminalKeys::start(int fd, std::string& notice) {
   fd_ = fd;
   quit_.store(false);
   thread_ = std::thread([this] {
-    (void)rt::apply_thread_class(rt::ThreadClass::kService);
+    (void)rt::apply_thread_class(rt::ThreadClass::kService, "keys");
     run();
   });
   return true;

@@ -93,7 +93,7 @@ Status Emulator::start(const EmulatorOptions& options) {
   thread_ = std::thread([this] {
     // On the control loop's path in the simulated rig: a late emulator must not look like a
     // failing device.
-    (void)rt::apply_thread_class(rt::ThreadClass::kDevice);
+    (void)rt::apply_thread_class(rt::ThreadClass::kDevice, "dxl_emulator");
     run();
   });
   return Status::ok();

@@ -45,7 +45,7 @@ Status ArmEmulator::start(const ArmEmulatorOptions& o) {
   thread_ = std::thread([this] {
     // On the control loop's path in the rehearsal: a late emulator must not look like a
     // failing arm.
-    (void)rt::apply_thread_class(rt::ThreadClass::kDevice);
+    (void)rt::apply_thread_class(rt::ThreadClass::kDevice, "h1_emulator");
     run();
   });
   return Status::ok();

@@ -24,7 +24,7 @@ Status SimServer::start(const std::array<float, z1::kJoints>& z1_start) {
   thread_ = std::thread([this] {
     // On the control loop's path in the rehearsal: a late simulator must not look like a
     // failing robot.
-    (void)rt::apply_thread_class(rt::ThreadClass::kDevice);
+    (void)rt::apply_thread_class(rt::ThreadClass::kDevice, "unitree_sim");
     run();
   });
   return Status::ok();

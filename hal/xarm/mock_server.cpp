@@ -65,7 +65,7 @@ Status MockServer::start(const MockServerOptions& options) {
   thread_ = std::thread([this] {
     // On the control loop's path in the simulated rig: a late emulator must not look like a
     // failing device.
-    (void)rt::apply_thread_class(rt::ThreadClass::kDevice);
+    (void)rt::apply_thread_class(rt::ThreadClass::kDevice, "xarm_mock");
     run();
   });
   return Status::ok();

@@ -100,7 +100,7 @@ Status StreamServer::start(const ServerOptions& options, HandStreamChannel& chan
                          " (address in use, or not an address of this machine)");
   }
   m.pump = std::thread([&m] {
-    (void)rt::apply_thread_class(rt::ThreadClass::kService);
+    (void)rt::apply_thread_class(rt::ThreadClass::kService, "grpc");
     m.pump_main();
   });
   return Status::ok();

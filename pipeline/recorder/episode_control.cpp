@@ -23,7 +23,7 @@ const char* to_string(EpisodeState s) noexcept {
 EpisodeControl::EpisodeControl(Recorder& recorder, SessionConfig config)
     : recorder_(recorder), config_(std::move(config)) {
   worker_ = std::thread([this] {
-    (void)rt::apply_thread_class(rt::ThreadClass::kRecorder);
+    (void)rt::apply_thread_class(rt::ThreadClass::kRecorder, "rec_control");
     worker_main();
   });
 }

@@ -53,7 +53,7 @@ Recorder::Recorder(RecorderOptions options)
       image_scratch_(std::make_unique<ImageRecord>()) {
   if (options_.writer_thread) {
     writer_ = std::thread([this] {
-      (void)rt::apply_thread_class(rt::ThreadClass::kRecorder);
+      (void)rt::apply_thread_class(rt::ThreadClass::kRecorder, "rec_writer");
       writer_main();
     });
   }

@@ -146,7 +146,7 @@ void RosTopics::stop() noexcept {
 }
 
 void RosTopics::run() noexcept {
-  (void)rt::apply_thread_class(rt::ThreadClass::kService);
+  (void)rt::apply_thread_class(rt::ThreadClass::kService, "ros2");
   timespec next{};
   clock_gettime(CLOCK_MONOTONIC, &next);
   while (!stop_.load(std::memory_order_relaxed)) {

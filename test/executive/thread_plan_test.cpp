@@ -192,3 +192,13 @@ TEST(ThreadPlan, DescribeNamesEveryClass) {
   STRCMP_CONTAINS("recorder=SCHED_BATCH nice 10 (CPU 0)", text.c_str());
   STRCMP_CONTAINS("render=SCHED_BATCH nice 15 (CPU 0)", text.c_str());
 }
+
+TEST(ThreadPlan, ApplyingAClassNamesTheThread) {
+  char name[32] = "";
+  std::thread t([&] {
+    (void)apply_thread_class(ThreadClass::kVision, "vision_right_and_more");
+    pthread_getname_np(pthread_self(), name, sizeof name);
+  });
+  t.join();
+  STRCMP_EQUAL("vision_right_an", name);  // the kernel keeps 15 characters
+}
