@@ -151,9 +151,10 @@ TEST(TwoCameras, AStalledCameraLoopNeverHoldsUpTheOther) {
               static_cast<unsigned long long>(right.frames),
               static_cast<unsigned long long>(left_feed.superseded));
   CHECK(left.frames <= 9);
-  // Shared with the stalled loop the right camera would get as few; on its own it keeps pace
-  // with its camera (30 fps) as far as this machine's tracker allows.
-  CHECK(right.frames >= 2 * left.frames + 4);
+  // Sharing the stalled loop, the right camera could not have been tracked more often than that
+  // loop stepped (at most 9 times); on its own it keeps pace with its camera (30 fps) as far as
+  // this machine's tracker allows (87 frames here, 24 under TSan).
+  CHECK(right.frames >= 10);
   // The stalled camera loses its old frames, counted, newest first: never a backlog.
   CHECK(left_feed.superseded + left_feed.dropped > 0);
   CHECK(p->sim_arm(1)->commands() > 0);
