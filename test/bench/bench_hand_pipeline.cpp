@@ -1,8 +1,15 @@
 // Bench `hand_pipeline`: the whole hand tracker (warp, models, decoding, ROI) on the frames of
 // the reference video, one thread unless stated.
 //   tracking_frame_ms   median per-frame time while the hand is tracked (landmark model only)
+//   landmark_inference_ms  the raw inference floor, in the same run: median time of the landmark
+//                       model's invoke() alone (a second interpreter of the same model file) on
+//                       the same ROI inputs as the tracked frames
+//   tracking_overhead_ratio  tracking_frame_ms / landmark_inference_ms - 1: what the warp,
+//                       decoding and ROI add to the model (goal <= 0.15)
 //   detection_frame_ms  median per-frame time of a frame that runs palm detection first
 //                       (forced with reset() on every 10th frame)
+//   detection_frame_loaded_ms  detection_frame_ms with one busy process per core at normal
+//                       priority (goal <= 16)
 //   video_fps           frames per second of tracker time over the whole video (decoding by
 //                       ffmpeg excluded; it runs in another process)
 //   tracking_frame_2t_ms, tracking_frame_lite_ms for information (first 120 frames).
@@ -15,6 +22,10 @@
 // ACE_BENCH_QUICK=1 uses the first 60 frames and skips the JS peer. Needs scripts/fetch-models
 // and the reference video (test/data/); run from the top of the checkout.
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -23,6 +34,7 @@
 #include <vector>
 
 #include "pipeline/hand/hand_tracker.hpp"
+#include "pipeline/hand/roi_warp.hpp"
 #include "pipeline/hand/video_frames.hpp"
 #include "test/bench/bench_json.hpp"
 #include "test/bench/mediapipe_js_baseline.hpp"
@@ -45,15 +57,17 @@ struct Run {
   std::vector<double> frame_ms;  // every frame, in order
   std::vector<double> tracking_ms;
   std::vector<double> detection_ms;
+  std::vector<double> inference_ms;  // the landmark model alone, on the tracked frames' ROIs
   double total_ms = 0;
   int frames = 0;
   int with_hand = 0;
 };
 
 // Plays the video through a tracker; every `force_every`-th frame (0: never) first forgets the
-// hand so that it runs palm detection.
+// hand so that it runs palm detection. With `floor` (the landmark model loaded on its own), each
+// tracked frame's ROI is warped into it again, untimed, and its invoke() alone is timed.
 bool play(const std::string& video_path, ace::hand::ModelVariant variant, int threads,
-          int max_frames, int force_every, Run& run) {
+          int max_frames, int force_every, Run& run, ace::hand::Interpreter* floor = nullptr) {
   ace::hand::HandTracker tracker;
   ace::hand::HandTrackerOptions options;
   options.threads = threads;
@@ -86,6 +100,13 @@ bool play(const std::string& video_path, ace::hand::ModelVariant variant, int th
     run.total_ms += ms;
     run.frame_ms.push_back(ms);
     (result.ran_detection ? run.detection_ms : run.tracking_ms).push_back(ms);
+    if (floor != nullptr && !result.ran_detection &&
+        ace::hand::warp_to_tensor(video.frame(), result.roi, ace::hand::kLandmarkInputSize,
+                                  ace::hand::Border::kReplicate, floor->input())) {
+      const double i0 = now_ms();
+      if (floor->invoke() != ace::hand::InvokeStatus::kOk) return false;
+      run.inference_ms.push_back(now_ms() - i0);
+    }
     run.with_hand += result.hand_present ? 1 : 0;
     ++run.frames;
     ++index;
@@ -124,6 +145,25 @@ void compare_with_mediapipe_js(const std::string& video, const Run& plain) {
   ace::bench::emit("hand_pipeline", "video_frame_ms", ours_ms, "ms", js_ms, js_ms / ours_ms);
 }
 
+// One busy process per core at normal priority, until stop_hogs (as bench_contention does).
+std::vector<pid_t> start_hogs(int n) {
+  std::vector<pid_t> pids;
+  for (int i = 0; i < n; ++i) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      volatile unsigned long x = 0;
+      for (;;) x = x + 1;  // killed by the parent
+    }
+    if (pid > 0) pids.push_back(pid);
+  }
+  return pids;
+}
+
+void stop_hogs(const std::vector<pid_t>& pids) {
+  for (pid_t p : pids) kill(p, SIGKILL);
+  for (pid_t p : pids) waitpid(p, nullptr, 0);
+}
+
 }  // namespace
 
 int main() {
@@ -138,8 +178,14 @@ int main() {
   const int max_frames = quick ? 60 : 1 << 30;
   using ace::hand::ModelVariant;
 
+  const std::string models = env_or("ACE_MODEL_DIR", "build/models");
+  ace::hand::Interpreter floor;
+  if (const ace::Status s = floor.load(models + "/hand_landmark_full.tflite"); !s) {
+    std::fprintf(stderr, "bench_hand_pipeline: %s\n", s.message().c_str());
+    return 1;
+  }
   Run plain;
-  if (!play(video, ModelVariant::kFull, 1, max_frames, 0, plain)) return 1;
+  if (!play(video, ModelVariant::kFull, 1, max_frames, 0, plain, &floor)) return 1;
   Run forced;
   if (!play(video, ModelVariant::kFull, 1, max_frames, 10, forced)) return 1;
   std::printf("(info) %d frames, hand in %d; %zu forced detections, hand in %d of the %d frames\n",
@@ -155,8 +201,22 @@ int main() {
               *std::min_element(forced.detection_ms.begin(), forced.detection_ms.end()));
   ace::bench::emit("hand_pipeline", "tracking_frame_ms", ace::bench::median(plain.tracking_ms),
                    "ms");
+  const double tracking_ms = ace::bench::median(plain.tracking_ms);
+  const double inference_ms = ace::bench::median(plain.inference_ms);
+  ace::bench::emit("hand_pipeline", "landmark_inference_ms", inference_ms, "ms");
+  ace::bench::emit("hand_pipeline", "tracking_overhead_ratio", tracking_ms / inference_ms - 1.0,
+                   "ratio");
   ace::bench::emit("hand_pipeline", "detection_frame_ms", ace::bench::median(forced.detection_ms),
                    "ms");
+  {
+    const std::vector<pid_t> hogs = start_hogs(static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN)));
+    Run loaded;
+    const bool ok = play(video, ModelVariant::kFull, 1, std::min(max_frames, 300), 10, loaded);
+    stop_hogs(hogs);
+    if (!ok || loaded.detection_ms.empty()) return 1;
+    ace::bench::emit("hand_pipeline", "detection_frame_loaded_ms",
+                     ace::bench::median(loaded.detection_ms), "ms");
+  }
   ace::bench::emit("hand_pipeline", "video_fps", 1000.0 * plain.frames / plain.total_ms, "fps");
 
   // The information runs use the first 120 frames: two threads on a shared 2-core machine can
