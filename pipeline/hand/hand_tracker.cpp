@@ -4,6 +4,7 @@
 
 #include "firmware_like/data_path.hpp"
 #include "pipeline/hand/hand_roi.hpp"
+#include "pipeline/hand/int8_ranges.hpp"
 #include "pipeline/hand/model_digests.hpp"
 #include "pipeline/hand/roi_warp.hpp"
 
@@ -66,6 +67,18 @@ Status HandTracker::configure(const std::string& model_dir, ModelVariant variant
   InterpreterOptions io;
   io.threads = options.threads;
   if (Status s = palm_.load(palm_file, io); !s) return std::move(s).context("hand tracker");
+  io.precision = options.precision;
+  if (options.precision == Precision::kInt8) {
+    if (!options.verify_model_digests) {
+      return Status::error(
+          "hand tracker: int8 runs only the verified stock models (its activation ranges are "
+          "calibrated for them); use fp32 with custom models");
+    }
+    io.int8_ranges = stock_int8_ranges(variant);
+    if (io.int8_ranges.empty()) {
+      return Status::error("hand tracker: " + lm_file + ": no int8 calibration for this model");
+    }
+  }
   if (Status s = landmark_.load(lm_file, io); !s) return std::move(s).context("hand tracker");
   Status checks[] = {
       check_input(palm_, kPalmInputSize, palm_file),

@@ -16,6 +16,7 @@
 #include "pipeline/hand/image_view.hpp"
 #include "pipeline/hand/interpreter.hpp"
 #include "pipeline/hand/palm_decoder.hpp"
+#include "pipeline/hand/precision.hpp"
 #include "pipeline/hand/wrist_frame.hpp"
 
 namespace ace::hand {
@@ -33,6 +34,10 @@ struct HandTrackerOptions {
   // The stock model files are checked against their verified SHA-256 at load; false admits a
   // model of one's own (the finite-output check on a blank frame still applies).
   bool verify_model_digests = true;
+  // The landmark model's arithmetic (palm detection stays fp32). kInt8 needs the stock models
+  // (its activation ranges are calibrated for them); kFp16 fails configure where this XNNPACK
+  // and CPU cannot run it. Measured trade-offs: docs/hand-tracking.md, "Precision".
+  Precision precision = Precision::kFp32;
 };
 
 struct HandResult {

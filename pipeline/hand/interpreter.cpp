@@ -108,6 +108,9 @@ Status Interpreter::load(tflite::Model model, InterpreterOptions options) {
     const tflite::Operator& op = m.operators()[i];
     for (const int in : op.inputs) add_external(in, false);
   }
+  if (options.record_activations) {
+    for (const tflite::Operator& op : m.operators()) add_external(op.outputs[0], false);
+  }
   // Buffers are all created now, so their data pointers are final.
   for (const std::size_t i : host_ops) {
     const tflite::Operator& op = m.operators()[i];
@@ -122,7 +125,10 @@ Status Interpreter::load(tflite::Model model, InterpreterOptions options) {
     }
     impl->concats.push_back(std::move(c));
   }
-  if (Status s = impl->graph.build(m, externals, host_ops, options.threads); !s) return s;
+  const GraphPrecision precision{options.precision, options.int8_ranges};
+  if (Status s = impl->graph.build(m, externals, host_ops, options.threads, precision); !s) {
+    return s;
+  }
   impl_ = std::move(impl);
   return Status::ok();
 }
@@ -152,6 +158,15 @@ const tflite::Tensor& Interpreter::input_tensor(std::size_t i) const {
 
 const tflite::Tensor& Interpreter::output_tensor(std::size_t i) const {
   return impl_->model.tensor(impl_->model.outputs().at(i));
+}
+
+std::span<const float> Interpreter::activation(int tensor) const {
+  if (!impl_) return {};
+  const auto& bt = impl_->buffer_tensor;
+  const auto it = std::find(bt.begin(), bt.end(), tensor);
+  if (it == bt.end()) return {};
+  const std::vector<float>& b = impl_->buffers[static_cast<std::size_t>(it - bt.begin())];
+  return {b.data(), b.size() - kPadFloats};
 }
 
 int Interpreter::find_output(std::string_view name) const {

@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "firmware_like/status.hpp"
+#include "pipeline/hand/precision.hpp"
 #include "pipeline/hand/tflite_model.hpp"
 
 namespace ace::hand {
@@ -21,6 +22,12 @@ enum class InvokeStatus : std::uint8_t { kOk, kNotLoaded, kBackendFailed };
 
 struct InterpreterOptions {
   int threads = 1;  // 1 runs on the caller's thread with no thread pool
+  // kInt8 needs `int8_ranges` (activation ranges by tensor name, pipeline/hand/int8_ranges.hpp).
+  Precision precision = Precision::kFp32;
+  std::span<const TensorRange> int8_ranges;
+  // Keeps every operator's output in a buffer of its own, readable with activation(): for
+  // calibrating int8 ranges, slower than a normal run.
+  bool record_activations = false;
 };
 
 class Interpreter {
@@ -43,6 +50,9 @@ class Interpreter {
   std::span<const float> output(std::size_t i) const;
   const tflite::Tensor& input_tensor(std::size_t i = 0) const;  // name and shape
   const tflite::Tensor& output_tensor(std::size_t i) const;
+  // Tensor `tensor`'s values after the last invoke(), when loaded with record_activations (or
+  // when it is an input or output); empty otherwise.
+  std::span<const float> activation(int tensor) const;
   // Position of the output called `name` among the outputs, or -1.
   int find_output(std::string_view name) const;
 

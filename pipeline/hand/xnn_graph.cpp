@@ -1,6 +1,9 @@
 #include "pipeline/hand/xnn_graph.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "pipeline/hand/op_check.hpp"
 
@@ -41,6 +44,14 @@ const char* status_text(xnn_status s) {
   return "unknown status";
 }
 
+// int8 weights, their per-channel scales and int32 biases: XNNPACK packs them when the runtime
+// is created; they live as long as the graph all the same.
+struct QuantStore {
+  std::vector<std::vector<std::int8_t>> filters;
+  std::vector<std::vector<std::int32_t>> biases;
+  std::vector<std::vector<float>> scales;
+};
+
 std::vector<std::size_t> dims_of(const Tensor& t) {
   return std::vector<std::size_t>(t.shape.begin(), t.shape.end());
 }
@@ -52,6 +63,7 @@ struct XnnGraph::Impl {
   xnn_runtime_t runtime = nullptr;
   pthreadpool_t pool = nullptr;
   std::vector<std::vector<float>> zero_biases;  // for convolutions without a bias tensor
+  QuantStore quant;
 
   ~Impl() {
     if (runtime != nullptr) xnn_delete_runtime(runtime);
@@ -66,11 +78,22 @@ namespace {
 class Builder {
  public:
   Builder(const tflite::Model& model, xnn_subgraph_t subgraph,
-          std::vector<std::vector<float>>& zero_biases)
+          std::vector<std::vector<float>>& zero_biases, QuantStore& store,
+          const GraphPrecision& precision)
       : model_(model),
         subgraph_(subgraph),
         zero_biases_(zero_biases),
-        ids_(model.tensors().size(), XNN_INVALID_VALUE_ID) {
+        store_(store),
+        ids_(model.tensors().size(), XNN_INVALID_VALUE_ID),
+        q_ids_(model.tensors().size(), XNN_INVALID_VALUE_ID),
+        ranges_(model.tensors().size()) {
+    if (precision.precision == Precision::kInt8) {
+      for (std::size_t t = 0; t < model.tensors().size(); ++t) {
+        for (const TensorRange& r : precision.ranges) {
+          if (model.tensor(static_cast<int>(t)).name == r.tensor) ranges_[t] = {true, r.lo, r.hi};
+        }
+      }
+    }
     // MEAN keeps 4-D [N,1,1,C] in XNNPACK; TFLite's [N,C] has the same memory.
     for (const Operator& op : model.operators()) {
       if (op.code == BuiltinOp::kMean && !op.options.keep_dims) {
@@ -89,6 +112,7 @@ class Builder {
     const Operator& op = model_.operators()[index];
     const std::string where =
         "operator " + std::to_string(index) + " (" + tflite::op_name(op.code) + ")";
+    if (quantizable(op)) return define_quantized(op, where);
     float lo = 0, hi = 0;
     (void)activation_range(op.options.activation, lo, hi);
     std::uint32_t in = 0, out = 0;
@@ -227,11 +251,192 @@ class Builder {
     return Status::ok();
   }
 
+  // The fp32 value of tensor t; a tensor a quantized operator wrote is converted first.
   Status activation(int t, std::uint32_t& id) {
-    if (ids_[static_cast<std::size_t>(t)] == XNN_INVALID_VALUE_ID) {
+    const auto ti = static_cast<std::size_t>(t);
+    if (ids_[ti] == XNN_INVALID_VALUE_ID) {
       if (Status s = define(t, nullptr, XNN_INVALID_VALUE_ID, 0); !s) return s;
+      if (q_ids_[ti] != XNN_INVALID_VALUE_ID) {
+        if (Status s = convert(q_ids_[ti], ids_[ti], t); !s) return s;
+      }
     }
-    id = ids_[static_cast<std::size_t>(t)];
+    id = ids_[ti];
+    return Status::ok();
+  }
+
+  // ---- int8 ------------------------------------------------------------------------------
+  struct Range {
+    bool known = false;
+    float lo = 0, hi = 0;
+  };
+  struct QuantParams {
+    float scale = 1;
+    std::int32_t zero_point = 0;
+  };
+
+  bool has_range(int t) const { return t >= 0 && ranges_[static_cast<std::size_t>(t)].known; }
+
+  bool quantizable(const Operator& op) const {
+    switch (op.code) {
+      case BuiltinOp::kConv2d:
+      case BuiltinOp::kDepthwiseConv2d:
+        return has_range(op.inputs[0]) && has_range(op.outputs[0]) &&
+               model_.tensor(op.inputs[1]).constant;
+      case BuiltinOp::kAdd:
+        return has_range(op.inputs[0]) && has_range(op.inputs[1]) && has_range(op.outputs[0]) &&
+               !model_.tensor(op.inputs[0]).constant && !model_.tensor(op.inputs[1]).constant;
+      default:
+        return false;
+    }
+  }
+
+  // Asymmetric int8 over the calibrated range widened to hold 0 (zero padding must be exact).
+  QuantParams params_of(int t) const {
+    const Range& r = ranges_[static_cast<std::size_t>(t)];
+    const float lo = std::min(r.lo, 0.0f);
+    const float hi = std::max(r.hi, 0.0f);
+    QuantParams q;
+    q.scale = hi > lo ? (hi - lo) / 255.0f : 1.0f / 255.0f;
+    q.zero_point =
+        static_cast<std::int32_t>(std::clamp(std::lround(-128.0f - lo / q.scale), -128L, 127L));
+    return q;
+  }
+
+  Status convert(std::uint32_t from, std::uint32_t to, int t) {
+    if (const xnn_status st = xnn_define_convert(subgraph_, from, to, 0);
+        st != xnn_status_success) {
+      return Status::error("tensor '" + model_.tensor(t).name +
+                           "': XNNPACK rejected the int8 convert: " + status_text(st));
+    }
+    return Status::ok();
+  }
+
+  Status define_q(int t, std::uint32_t& id) {
+    const std::vector<std::size_t> dims = xnn_dims(t);
+    const QuantParams q = params_of(t);
+    const xnn_status st = xnn_define_quantized_tensor_value(
+        subgraph_, xnn_datatype_qint8, q.zero_point, q.scale, dims.size(), dims.data(), nullptr,
+        XNN_INVALID_VALUE_ID, 0, &id);
+    if (st != xnn_status_success) {
+      return Status::error("tensor '" + model_.tensor(t).name +
+                           "': XNNPACK rejected the int8 value: " + status_text(st));
+    }
+    return Status::ok();
+  }
+
+  // The int8 value of tensor t, converted from its fp32 value when an fp32 operator wrote it.
+  Status q_input(int t, std::uint32_t& id) {
+    const auto ti = static_cast<std::size_t>(t);
+    if (q_ids_[ti] == XNN_INVALID_VALUE_ID) {
+      std::uint32_t f = 0;
+      if (Status s = activation(t, f); !s) return s;
+      if (Status s = define_q(t, q_ids_[ti]); !s) return s;
+      if (Status s = convert(f, q_ids_[ti], t); !s) return s;
+    }
+    id = q_ids_[ti];
+    return Status::ok();
+  }
+
+  // Per-output-channel symmetric int8 weights, and int32 biases in input_scale * weight_scale.
+  Status q_weights(const Operator& op, float input_scale, std::uint32_t& filter_id,
+                   std::uint32_t& bias_id) {
+    const Tensor& filter = model_.tensor(op.inputs[1]);
+    const bool depthwise = op.code == BuiltinOp::kDepthwiseConv2d;
+    const std::size_t channel_dim = depthwise ? 3 : 0;
+    const auto channels = static_cast<std::size_t>(filter.dim(static_cast<int>(channel_dim)));
+    const std::size_t n = filter.elements();
+    // Element e's output channel: leading dimension (conv) or innermost (depthwise).
+    const auto channel_of = [&](std::size_t e) {
+      return depthwise ? e % channels : e / (n / channels);
+    };
+    std::vector<float> scale(channels, 0.0f);
+    for (std::size_t e = 0; e < n; ++e) {
+      scale[channel_of(e)] = std::max(scale[channel_of(e)], std::fabs(filter.f32[e]));
+    }
+    for (float& s : scale) s = s > 0 ? s / 127.0f : 1.0f;
+    std::vector<std::int8_t> q(n);
+    for (std::size_t e = 0; e < n; ++e) {
+      q[e] = static_cast<std::int8_t>(
+          std::clamp(std::lround(filter.f32[e] / scale[channel_of(e)]), -127L, 127L));
+    }
+    std::vector<float> bias_scale(channels);
+    std::vector<std::int32_t> b(channels, 0);
+    const bool has_bias = op.inputs.size() > 2 && op.inputs[2] >= 0;
+    for (std::size_t c = 0; c < channels; ++c) {
+      bias_scale[c] = input_scale * scale[c];
+      if (has_bias) {
+        b[c] = static_cast<std::int32_t>(
+            std::lround(static_cast<double>(model_.tensor(op.inputs[2]).f32[c]) / bias_scale[c]));
+      }
+    }
+    store_.filters.push_back(std::move(q));
+    store_.scales.push_back(std::move(scale));
+    const std::vector<std::size_t> fdims = dims_of(filter);
+    xnn_status st = xnn_define_channelwise_quantized_tensor_value(
+        subgraph_, xnn_datatype_qcint8, store_.scales.back().data(), fdims.size(), channel_dim,
+        fdims.data(), store_.filters.back().data(), XNN_INVALID_VALUE_ID, 0, &filter_id);
+    if (st != xnn_status_success) {
+      return Status::error(std::string("int8 filter: XNNPACK rejected the value: ") +
+                           status_text(st));
+    }
+    store_.biases.push_back(std::move(b));
+    store_.scales.push_back(std::move(bias_scale));
+    const std::size_t bdims[1] = {channels};
+    st = xnn_define_channelwise_quantized_tensor_value(
+        subgraph_, xnn_datatype_qcint32, store_.scales.back().data(), 1, 0, bdims,
+        store_.biases.back().data(), XNN_INVALID_VALUE_ID, 0, &bias_id);
+    if (st != xnn_status_success) {
+      return Status::error(std::string("int8 bias: XNNPACK rejected the value: ") +
+                           status_text(st));
+    }
+    return Status::ok();
+  }
+
+  Status define_quantized(const Operator& op, const std::string& where) {
+    float lo = 0, hi = 0;
+    (void)activation_range(op.options.activation, lo, hi);
+    std::uint32_t in = 0, out = 0;
+    if (Status s = q_input(op.inputs[0], in); !s) return std::move(s).context(where);
+    const int out_t = op.outputs[0];
+    const auto out_ti = static_cast<std::size_t>(out_t);
+    if (Status s = define_q(out_t, q_ids_[out_ti]); !s) return std::move(s).context(where);
+    out = q_ids_[out_ti];
+    xnn_status st = xnn_status_success;
+    if (op.code == BuiltinOp::kAdd) {
+      std::uint32_t in2 = 0;
+      if (Status s = q_input(op.inputs[1], in2); !s) return std::move(s).context(where);
+      st = xnn_define_add2(subgraph_, lo, hi, in, in2, out, 0);
+    } else {
+      const Tensor& input = model_.tensor(op.inputs[0]);
+      const Tensor& filter = model_.tensor(op.inputs[1]);
+      Window2d w = operator_window(model_, op);
+      (void)tf_window(op.options.padding, input.dim(1), input.dim(2), w);
+      std::uint32_t filter_id = 0, bias_id = 0;
+      if (Status s = q_weights(op, params_of(op.inputs[0]).scale, filter_id, bias_id); !s) {
+        return std::move(s).context(where);
+      }
+      const auto u = [](int v) { return static_cast<std::uint32_t>(v); };
+      if (op.code == BuiltinOp::kConv2d) {
+        st = xnn_define_convolution_2d(
+            subgraph_, u(w.pad_top), u(w.pad_right), u(w.pad_bottom), u(w.pad_left), u(w.kernel_h),
+            u(w.kernel_w), u(w.stride_h), u(w.stride_w), u(w.dilation_h), u(w.dilation_w), 1,
+            static_cast<std::size_t>(input.dim(3)), static_cast<std::size_t>(filter.dim(0)), lo, hi,
+            in, filter_id, bias_id, out, 0);
+      } else {
+        st = xnn_define_depthwise_convolution_2d(
+            subgraph_, u(w.pad_top), u(w.pad_right), u(w.pad_bottom), u(w.pad_left), u(w.kernel_h),
+            u(w.kernel_w), u(w.stride_h), u(w.stride_w), u(w.dilation_h), u(w.dilation_w),
+            u(op.options.depth_multiplier), static_cast<std::size_t>(input.dim(3)), lo, hi, in,
+            filter_id, bias_id, out, 0);
+      }
+    }
+    if (st != xnn_status_success) {
+      return Status::error(where + ": XNNPACK rejected the int8 node: " + status_text(st));
+    }
+    // A model output written by a quantized operator: its external fp32 value is converted.
+    if (ids_[out_ti] != XNN_INVALID_VALUE_ID) {
+      if (Status s = convert(out, ids_[out_ti], out_t); !s) return std::move(s).context(where);
+    }
     return Status::ok();
   }
 
@@ -261,7 +466,10 @@ class Builder {
   const tflite::Model& model_;
   xnn_subgraph_t subgraph_;
   std::vector<std::vector<float>>& zero_biases_;
-  std::vector<std::uint32_t> ids_;
+  QuantStore& store_;
+  std::vector<std::uint32_t> ids_;    // fp32 values
+  std::vector<std::uint32_t> q_ids_;  // int8 values
+  std::vector<Range> ranges_;
   std::vector<int> mean_outputs_;
   std::string error_;
 };
@@ -276,7 +484,8 @@ bool XnnGraph::available() {
 }
 
 Status XnnGraph::build(const tflite::Model& model, const std::vector<ExternalTensor>& externals,
-                       const std::vector<std::size_t>& host_ops, int threads) {
+                       const std::vector<std::size_t>& host_ops, int threads,
+                       const GraphPrecision& precision) {
   impl_.reset();
   auto impl = std::make_unique<Impl>();
   if (const xnn_status st = xnn_initialize(nullptr); st != xnn_status_success) {
@@ -287,7 +496,7 @@ Status XnnGraph::build(const tflite::Model& model, const std::vector<ExternalTen
       st != xnn_status_success) {
     return Status::error(std::string("cannot create an XNNPACK subgraph: ") + status_text(st));
   }
-  Builder builder(model, impl->subgraph, impl->zero_biases);
+  Builder builder(model, impl->subgraph, impl->zero_biases, impl->quant, precision);
   for (std::uint32_t i = 0; i < external_count; ++i) {
     if (Status s = builder.define_external(externals[i], i); !s) return s;
   }
@@ -299,8 +508,17 @@ Status XnnGraph::build(const tflite::Model& model, const std::vector<ExternalTen
     impl->pool = pthreadpool_create(static_cast<std::size_t>(threads));
     if (impl->pool == nullptr) return Status::error("cannot create the XNNPACK thread pool");
   }
-  if (const xnn_status st = xnn_create_runtime_v2(impl->subgraph, impl->pool, 0, &impl->runtime);
+  // fp16 is forced, not hinted: a hint silently falls back to fp32 where fp16 is missing.
+  const std::uint32_t runtime_flags =
+      precision.precision == Precision::kFp16 ? XNN_FLAG_FORCE_FP16_INFERENCE : 0;
+  if (const xnn_status st =
+          xnn_create_runtime_v2(impl->subgraph, impl->pool, runtime_flags, &impl->runtime);
       st != xnn_status_success) {
+    if (precision.precision == Precision::kFp16) {
+      return Status::error(std::string("fp16 inference is not supported by this XNNPACK on this "
+                                       "CPU (XNNPACK: ") +
+                           status_text(st) + "); use fp32 or int8");
+    }
     return Status::error(std::string("cannot create the XNNPACK runtime: ") + status_text(st));
   }
   // The runtime no longer needs the subgraph; static data stays owned by the model.
@@ -332,7 +550,7 @@ bool XnnGraph::available() {
   return false;
 }
 Status XnnGraph::build(const tflite::Model&, const std::vector<ExternalTensor>&,
-                       const std::vector<std::size_t>&, int) {
+                       const std::vector<std::size_t>&, int, const GraphPrecision&) {
   return Status::error("this build has no XNNPACK (install libxnnpack-dev and rebuild)");
 }
 bool XnnGraph::invoke() noexcept {

@@ -7,9 +7,11 @@
 
 #include <cstddef>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "firmware_like/status.hpp"
+#include "pipeline/hand/precision.hpp"
 #include "pipeline/hand/tflite_model.hpp"
 
 namespace ace::hand {
@@ -25,6 +27,13 @@ struct ExternalTensor {
 // XNNPACK may read (never write) this many bytes past the end of an external buffer.
 inline constexpr std::size_t kExternalPaddingBytes = 16;
 
+// kInt8 quantizes CONV_2D, DEPTHWISE_CONV_2D and ADD whose tensors all have a range in
+// `ranges` (by tensor name); every other operator runs in fp32, with XNNPACK converts between.
+struct GraphPrecision {
+  Precision precision = Precision::kFp32;
+  std::span<const TensorRange> ranges;
+};
+
 class XnnGraph {
  public:
   XnnGraph();
@@ -38,7 +47,8 @@ class XnnGraph {
   // creates the runtime and binds the external buffers once. The model must outlive the graph:
   // XNNPACK keeps pointers to its constant data.
   Status build(const tflite::Model& model, const std::vector<ExternalTensor>& externals,
-               const std::vector<std::size_t>& host_ops, int threads);
+               const std::vector<std::size_t>& host_ops, int threads,
+               const GraphPrecision& precision = {});
 
   // Runs the runtime on the bound buffers. Allocation-free once built.
   bool invoke() noexcept;

@@ -19,6 +19,13 @@
 //                       Chromium) and "ratio" = baseline / ours (> 1: ours is faster), the way
 //                       the other benches' peer ratios go. Needs /usr/bin/chromium (scripts/setup
 //                       --oracle); without it the row is skipped with a message.
+//   tracking_frame_fp16_ms, tracking_frame_int8_ms with world_error_fp16_mm, world_error_int8_mm
+//                       the landmark model's precision variants (HandTrackerOptions::precision),
+//                       full model, one thread, the same frames as tracking_frame_ms; the error
+//                       is the mean distance of the world landmarks from the fp32 run's on the
+//                       frames where both see the hand. A variant that cannot run here (fp16 on
+//                       x86 with Debian's XNNPACK) prints why instead of a row.
+// --write-int8-ranges FILE regenerates pipeline/hand/int8_ranges.cpp and measures nothing.
 // ACE_BENCH_QUICK=1 uses the first 60 frames and skips the JS peer. Needs scripts/fetch-models
 // and the reference video (test/data/); run from the top of the checkout.
 
@@ -28,6 +35,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -37,6 +45,7 @@
 #include "pipeline/hand/roi_warp.hpp"
 #include "pipeline/hand/video_frames.hpp"
 #include "test/bench/bench_json.hpp"
+#include "test/bench/hand_int8_calibration.hpp"
 #include "test/bench/mediapipe_js_baseline.hpp"
 #include "test/common/test_data.hpp"
 
@@ -58,24 +67,29 @@ struct Run {
   std::vector<double> tracking_ms;
   std::vector<double> detection_ms;
   std::vector<double> inference_ms;  // the landmark model alone, on the tracked frames' ROIs
+  std::vector<ace::hand::HandPoints> world;  // every frame, in order
+  std::vector<char> present;                 // every frame: hand_present
   double total_ms = 0;
   int frames = 0;
   int with_hand = 0;
+  std::string error;  // why play() returned false
 };
 
 // Plays the video through a tracker; every `force_every`-th frame (0: never) first forgets the
 // hand so that it runs palm detection. With `floor` (the landmark model loaded on its own), each
 // tracked frame's ROI is warped into it again, untimed, and its invoke() alone is timed.
 bool play(const std::string& video_path, ace::hand::ModelVariant variant, int threads,
-          int max_frames, int force_every, Run& run, ace::hand::Interpreter* floor = nullptr) {
+          int max_frames, int force_every, Run& run,
+          ace::hand::Precision precision = ace::hand::Precision::kFp32,
+          ace::hand::Interpreter* floor = nullptr) {
   ace::hand::HandTracker tracker;
   ace::hand::HandTrackerOptions options;
   options.threads = threads;
+  options.precision = precision;
   const ace::Status s = tracker.configure(env_or("ACE_MODEL_DIR", "build/models"), variant,
                                           ace::hand::HandSide::kRight, options);
   if (!s) {
-    std::fprintf(stderr, "bench_hand_pipeline: %s (run scripts/fetch-models)\n",
-                 s.message().c_str());
+    run.error = s.message();
     return false;
   }
   ace::hand::VideoFrames video;
@@ -108,6 +122,8 @@ bool play(const std::string& video_path, ace::hand::ModelVariant variant, int th
       run.inference_ms.push_back(now_ms() - i0);
     }
     run.with_hand += result.hand_present ? 1 : 0;
+    run.world.push_back(result.world);
+    run.present.push_back(result.hand_present ? 1 : 0);
     ++run.frames;
     ++index;
   } while (index < max_frames && video.next());
@@ -164,9 +180,58 @@ void stop_hogs(const std::vector<pid_t>& pids) {
   for (pid_t p : pids) waitpid(p, nullptr, 0);
 }
 
+// Mean distance (mm) between the world landmarks of two runs of the same frames, over the
+// frames where both saw the hand; `both` counts those frames.
+double mean_world_error_mm(const Run& a, const Run& b, int& both) {
+  double sum = 0;
+  both = 0;
+  const std::size_t n = std::min(a.world.size(), b.world.size());
+  for (std::size_t f = 0; f < n; ++f) {
+    if (!a.present[f] || !b.present[f]) continue;
+    double frame = 0;
+    for (std::size_t i = 0; i < ace::hand::kHandLandmarks; ++i) {
+      const double dx = a.world[f][i].x - b.world[f][i].x;
+      const double dy = a.world[f][i].y - b.world[f][i].y;
+      const double dz = a.world[f][i].z - b.world[f][i].z;
+      frame += std::sqrt(dx * dx + dy * dy + dz * dz);
+    }
+    sum += frame / static_cast<double>(ace::hand::kHandLandmarks);
+    ++both;
+  }
+  return both > 0 ? 1000.0 * sum / both : 0.0;
+}
+
+// The landmark model's precision variants on the full model, one thread, over the same frames
+// as `fp32` (their own tracking: an ROI follows the variant's own landmarks).
+void compare_precisions(const std::string& video, int max_frames, const Run& fp32) {
+  using ace::hand::Precision;
+  for (const Precision p : {Precision::kFp16, Precision::kInt8}) {
+    const std::string name = ace::hand::precision_name(p);
+    Run run;
+    if (!play(video, ace::hand::ModelVariant::kFull, 1, max_frames, 0, run, p)) {
+      std::printf("(info) %s not measured: %s\n", name.c_str(),
+                  run.error.empty() ? "the run failed" : run.error.c_str());
+      continue;
+    }
+    int both = 0;
+    const double error_mm = mean_world_error_mm(fp32, run, both);
+    std::printf("(info) %s: hand in %d frames, both with fp32 in %d\n", name.c_str(), run.with_hand,
+                both);
+    ace::bench::emit("hand_pipeline", "tracking_frame_" + name + "_ms",
+                     ace::bench::median(run.tracking_ms), "ms");
+    ace::bench::emit("hand_pipeline", "world_error_" + name + "_mm", error_mm, "mm");
+  }
+}
+
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  if (argc == 3 && std::string(argv[1]) == "--write-int8-ranges") {
+    return ace::bench::write_int8_ranges(ace::test_support::reference_video_path(),
+                                         env_or("ACE_MODEL_DIR", "build/models"), argv[2])
+               ? 0
+               : 1;
+  }
   const bool quick = env_or("ACE_BENCH_QUICK", "0") == "1";
   const std::string video = ace::test_support::reference_video_path();
   if (std::FILE* f = std::fopen(video.c_str(), "rb"); f != nullptr) {
@@ -185,7 +250,12 @@ int main() {
     return 1;
   }
   Run plain;
-  if (!play(video, ModelVariant::kFull, 1, max_frames, 0, plain, &floor)) return 1;
+  if (!play(video, ModelVariant::kFull, 1, max_frames, 0, plain, ace::hand::Precision::kFp32,
+            &floor)) {
+    std::fprintf(stderr, "bench_hand_pipeline: %s (run scripts/fetch-models)\n",
+                 plain.error.c_str());
+    return 1;
+  }
   Run forced;
   if (!play(video, ModelVariant::kFull, 1, max_frames, 10, forced)) return 1;
   std::printf("(info) %d frames, hand in %d; %zu forced detections, hand in %d of the %d frames\n",
@@ -218,6 +288,7 @@ int main() {
                      ace::bench::median(loaded.detection_ms), "ms");
   }
   ace::bench::emit("hand_pipeline", "video_fps", 1000.0 * plain.frames / plain.total_ms, "fps");
+  compare_precisions(video, max_frames, plain);
 
   // The information runs use the first 120 frames: two threads on a shared 2-core machine can
   // be very slow, and the point is the comparison, not the whole video.
