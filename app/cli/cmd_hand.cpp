@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,7 @@
 #include "firmware_like/stop_signal.hpp"
 #include "pipeline/hand/hand_tracker.hpp"
 #include "pipeline/hand/keypoint_file.hpp"
+#include "pipeline/hand/precision.hpp"
 
 namespace ace::cmd {
 namespace {
@@ -42,6 +44,10 @@ constexpr cli::Option kOptions[] = {
     {"out", "FILE", "write every frame's keypoints as CSV (format: docs/hand-tracking.md)"},
     {"frames", "N", "stop after N frames (0: the whole video; a camera until Ctrl-C)", "0"},
     {"threads", "N", "inference threads", "1"},
+    {"precision", "fp32|fp16|int8",
+     "landmark model arithmetic: int8 is faster, with the added error docs/hand-tracking.md "
+     "gives; fp16 needs an XNNPACK and CPU that run it",
+     "fp32"},
     {"mirrored", nullptr, "the video is mirrored (selfie view)"},
     {"custom-models", nullptr,
      "admit model files other than the verified MediaPipe ones (their SHA-256 is not checked)"},
@@ -192,6 +198,8 @@ int hand(int argc, char** argv, int first) {
   if (Status s = args.get_int("threads", threads); !s) return fail(s);
   if (frames_limit < 0) return fail(Status::error("--frames: 0 or more"));
   if (threads < 1 || threads > 64) return fail(Status::error("--threads: 1 to 64"));
+  const std::optional<hand::Precision> precision = hand::parse_precision(args.get("precision"));
+  if (!precision) return fail(Status::error("--precision: fp32, fp16 or int8"));
 
   // The source first: a missing camera is reported before the models load.
   HandSource source;
@@ -206,13 +214,17 @@ int hand(int argc, char** argv, int first) {
   options.threads = static_cast<int>(threads);
   options.mirrored_image = args.has("mirrored");
   options.verify_model_digests = !args.has("custom-models");
+  options.precision = *precision;
   hand::HandTracker tracker;
   if (Status s = tracker.configure(
           args.get("models"),
           model == "full" ? hand::ModelVariant::kFull : hand::ModelVariant::kLite,
           side == "right" ? hand::HandSide::kRight : hand::HandSide::kLeft, options);
       !s) {
-    return fail(Status::error(s.message() + " (scripts/fetch-models installs the models)"));
+    // The install hint only where a model file is missing, not for a refused precision.
+    const bool missing = s.message().find("No such file") != std::string::npos;
+    return fail(missing ? Status::error(s.message() + " (scripts/fetch-models installs the models)")
+                        : s);
   }
 
   std::ofstream out;
@@ -324,8 +336,8 @@ int hand(int argc, char** argv, int first) {
     return exit_code != 0 ? exit_code : 1;
   }
 
-  std::printf("ace hand: %s, model %s, %s hand, %ld thread(s)\n", source_cfg.path.c_str(),
-              model.c_str(), side.c_str(), threads);
+  std::printf("ace hand: %s, model %s (%s), %s hand, %ld thread(s)\n", source_cfg.path.c_str(),
+              model.c_str(), hand::precision_name(*precision), side.c_str(), threads);
   std::printf("  frames                 %d (%dx%d)%s\n", frames, last.width, last.height,
               stop_requested() ? ", stopped by a signal"
               : window_closed  ? ", window closed"

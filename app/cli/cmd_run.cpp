@@ -238,6 +238,9 @@ constexpr cli::Option kOptions[] = {
      "640x480"},
     {"telemetry", "FILE", "latency telemetry file written at exit (overrides telemetry.file)",
      nullptr},
+    {"hand-precision", "fp32|fp16|int8",
+     "the hand landmark model's arithmetic (overrides hand.precision; docs/hand-tracking.md)",
+     nullptr},
     {"no-gesture", nullptr, "start tracking at once instead of waiting for the flat-hand gesture",
      nullptr},
     {"fifo", "PRIORITY", "run the control loop SCHED_FIFO at this priority (1..99)", nullptr},
@@ -448,6 +451,11 @@ int run(int argc, char** argv, int first) {
   if (args.has("fifo")) config.control_fifo_priority = static_cast<int>(fifo);
   if (args.has("cpu")) config.control_cpu = static_cast<int>(cpu);
   if (args.has("telemetry")) config.telemetry_file = args.get("telemetry");
+  if (args.has("hand-precision")) {
+    const auto precision = hand::parse_precision(args.get("hand-precision"));
+    if (!precision) return fail("--hand-precision: fp32, fp16 or int8", 2);
+    config.hand_precision = *precision;
+  }
   if (args.has("video") || args.has("video-left")) {
     // Videos replace the configured hand source; a side given no video keeps the configured one.
     config.hand_source = app::HandSource::video;

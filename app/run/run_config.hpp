@@ -12,6 +12,7 @@
 #include "firmware_like/status.hpp"
 #include "hal/camera/frame.hpp"
 #include "hal/can/can_transport.hpp"
+#include "pipeline/hand/precision.hpp"
 #include "pipeline/mapping/mapping_config.hpp"
 #include "pipeline/mapping/mode_mapper.hpp"
 #include "pipeline/mapping/workspace_calibration.hpp"
@@ -180,7 +181,9 @@ struct RunConfig {
   HandInputSettings hand_input[2];  // indexed by mapping::Side of the exoskeleton arm
   std::string model_dir;            // "": the models installed with ace (resolve_model_dir)
   HandModel hand_model = HandModel::full;
-  int hand_threads = 1;                // inference threads per tracker
+  int hand_threads = 1;  // inference threads per tracker
+  // The landmark model's arithmetic (hand.precision: fp32 | fp16 | int8; docs/hand-tracking.md).
+  hand::Precision hand_precision = hand::Precision::kFp32;
   bool hand_custom_models = false;     // admit model files other than the verified ones
   double hand_stale_after_ms = 250.0;  // older keypoints count as "hand lost"
   double script_phase_s = 2.0;         // scripted: seconds per pose (open, pinch, fist)

@@ -24,7 +24,7 @@ struct InterpreterOptions {
   int threads = 1;  // 1 runs on the caller's thread with no thread pool
   // kInt8 needs `int8_ranges` (activation ranges by tensor name, pipeline/hand/int8_ranges.hpp).
   Precision precision = Precision::kFp32;
-  std::span<const TensorRange> int8_ranges;
+  std::span<const TensorRange> int8_ranges{};
   // Keeps every operator's output in a buffer of its own, readable with activation(): for
   // calibrating int8 ranges, slower than a normal run.
   bool record_activations = false;

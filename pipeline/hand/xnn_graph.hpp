@@ -31,7 +31,7 @@ inline constexpr std::size_t kExternalPaddingBytes = 16;
 // `ranges` (by tensor name); every other operator runs in fp32, with XNNPACK converts between.
 struct GraphPrecision {
   Precision precision = Precision::kFp32;
-  std::span<const TensorRange> ranges;
+  std::span<const TensorRange> ranges{};
 };
 
 class XnnGraph {

@@ -38,6 +38,7 @@ TEST(HandConfig, TheLegacyVideoKeyIsTheRightArmsCamera) {
   POINTERS_EQUAL(nullptr, app::hand_input_of(c, 0));
   CHECK(c.hand_model == app::HandModel::full);
   CHECK_EQUAL(1, c.hand_threads);
+  CHECK(c.hand_precision == hand::Precision::kFp32);
 }
 
 TEST(HandConfig, WithTheRightExoArmOffTheOneVideoFeedsTheLeftArm) {
@@ -63,6 +64,7 @@ TEST(HandConfig, CamerasWithTheirModesAndTheLiteModel) {
   CHECK(c.hand_source == app::HandSource::camera);
   CHECK(c.hand_model == app::HandModel::lite);
   CHECK_EQUAL(2, c.hand_threads);
+  CHECK(parsed("hand: {precision: int8}\n").hand_precision == hand::Precision::kInt8);
   const app::HandInputSettings* r = app::hand_input_of(c, 1);
   const app::HandInputSettings* l = app::hand_input_of(c, 0);
   CHECK(r != nullptr && l != nullptr);
@@ -115,6 +117,9 @@ TEST(HandConfig, ErrorsNameTheKeyTheLineAndTheAcceptedValues) {
   m = hand_error("hand:\n  model: tiny\n");
   STRCMP_CONTAINS("key 'hand.model'", m.c_str());
   STRCMP_CONTAINS("full, lite", m.c_str());
+  m = hand_error("hand:\n  precision: fp8\n");
+  STRCMP_CONTAINS("key 'hand.precision'", m.c_str());
+  STRCMP_CONTAINS("fp32, fp16, int8", m.c_str());
   m = hand_error("hand:\n  threads: 0\n");
   STRCMP_CONTAINS("key 'hand.threads': must be in [1, 16]", m.c_str());
   m = hand_error("hand:\n  right: {dev: /dev/video0}\n");

@@ -1,0 +1,130 @@
+// The landmark model's precision option (HandTrackerOptions::precision, `ace hand --precision`):
+// names parse and bad ones are refused with a clear message; int8 stays within the bound
+// docs/hand-tracking.md claims against the real MediaPipe landmarks (not against its own
+// output); a precision this machine cannot run fails configure with a message, never a crash.
+
+#include <string>
+#include <vector>
+
+#include "pipeline/hand/landmark_accuracy.hpp"
+#include "pipeline/hand/precision.hpp"
+#include "pipeline/hand/video_frames.hpp"
+#include "test/hand/run_hand.hpp"
+#include "test/hand/test_data.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using namespace ace::hand;
+using ace::hand::test::skip_because;
+
+namespace {
+
+// The reference frames compared: the first second of the video, detection and tracking both.
+constexpr int kAccuracyFrames = 30;
+
+std::string models() {
+  const char* dir = std::getenv("ACE_MODEL_DIR");
+  return dir != nullptr && *dir != '\0' ? dir : "build/models";
+}
+
+bool models_and_backend(const char* test) {
+  if (!ace::hand::test::inference_available(test)) return false;
+  if (ace::hand::test::model_path("hand_landmark_full.tflite").empty()) {
+    skip_because(test, "models absent: run scripts/fetch-models");
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_GROUP(HandPrecision){};
+
+TEST(HandPrecision, NamesParseAndOthersAreRefused) {
+  CHECK(parse_precision("fp32") == Precision::kFp32);
+  CHECK(parse_precision("fp16") == Precision::kFp16);
+  CHECK(parse_precision("int8") == Precision::kInt8);
+  for (const char* bad : {"", "FP32", "int4", "fp32 ", "float"}) {
+    CHECK_FALSE_TEXT(parse_precision(bad).has_value(), bad);
+  }
+  STRCMP_EQUAL("int8", precision_name(Precision::kInt8));
+  CHECK(HandTrackerOptions{}.precision == Precision::kFp32);  // the default is unchanged
+}
+
+TEST(HandPrecision, AceHandRefusesABadPrecisionBeforeOpeningAnything) {
+  const ace::hand::test::HandRun run =
+      ace::hand::test::run_hand({"--source", "/dev/video63", "--precision", "fp8"});
+  CHECK_EQUAL(2, run.exit_code);
+  CHECK_TRUE_TEXT(run.has("ace hand: --precision: fp32, fp16 or int8"), run.output.c_str());
+  CHECK_FALSE_TEXT(run.has("/dev/video63"), run.output.c_str());
+  const ace::hand::test::HandRun help = ace::hand::test::run_hand({"--help"});
+  CHECK_TRUE_TEXT(help.has("--precision <fp32|fp16|int8>"), help.output.c_str());
+}
+
+// fp16 with Debian's XNNPACK on x86 is refused by the runtime; where it runs (an ARM board
+// with fp16 arithmetic) configure succeeds. Either way: a Status, a message naming fp16, and a
+// tracker that then refuses frames instead of crashing.
+TEST(HandPrecision, AnUnsupportedPrecisionFailsConfigureWithAMessage) {
+  if (!models_and_backend("AnUnsupportedPrecisionFailsConfigureWithAMessage")) return;
+  HandTrackerOptions options;
+  options.precision = Precision::kFp16;
+  HandTracker tracker;
+  const ace::Status s = tracker.configure(models(), ModelVariant::kFull, HandSide::kRight, options);
+  if (s.is_ok()) return;
+  STRCMP_CONTAINS("hand tracker:", s.message().c_str());
+  STRCMP_CONTAINS("fp16 inference is not supported", s.message().c_str());
+  std::vector<std::uint8_t> pixels(64 * 48 * 3, 0);
+  HandResult result;
+  CHECK_FALSE(tracker.process(RgbImageView{pixels.data(), 64, 48, 64 * 3}, 0, result));
+  CHECK_FALSE(result.hand_present);
+}
+
+TEST(HandPrecision, Int8RefusesCustomModels) {
+  if (!models_and_backend("Int8RefusesCustomModels")) return;
+  HandTrackerOptions options;
+  options.precision = Precision::kInt8;
+  options.verify_model_digests = false;
+  HandTracker tracker;
+  const ace::Status s = tracker.configure(models(), ModelVariant::kFull, HandSide::kRight, options);
+  CHECK_FALSE(s.is_ok());
+  STRCMP_CONTAINS("int8 runs only the verified stock models", s.message().c_str());
+}
+
+// The bound docs/hand-tracking.md gives for int8 (the accuracy goals: 2 px, 5 mm);
+// measured on these frames 1.2 px and 3.7 mm, fp32 0.42 px and 0.49 mm.
+TEST(HandPrecision, Int8StaysWithinItsBoundOnReferenceFrames) {
+  const char* test = "Int8StaysWithinItsBoundOnReferenceFrames";
+  if (!models_and_backend(test)) return;
+  std::string why;
+  const std::string video_path = ace::hand::test::reference_video(why);
+  if (video_path.empty()) {
+    skip_because(test, why);
+    return;
+  }
+  std::vector<ReferenceFrame> reference;
+  const ace::Status rs =
+      load_reference_landmarks("test/fixtures/hand/human_hand_video_full.csv", reference);
+  CHECK_TEXT(rs.is_ok(), rs.message().c_str());
+  HandTrackerOptions options;
+  options.precision = Precision::kInt8;
+  HandTracker tracker;
+  const ace::Status s = tracker.configure(models(), ModelVariant::kFull, HandSide::kRight, options);
+  CHECK_TEXT(s.is_ok(), s.message().c_str());
+  VideoFrames video;
+  CHECK(video.open(video_path).is_ok());
+  LandmarkAccuracy acc;
+  HandResult result;
+  for (int f = 0; f < kAccuracyFrames; ++f) {
+    CHECK(video.next());
+    CHECK(tracker.process(video.frame(), reference[static_cast<std::size_t>(f)].frame, result));
+    acc.add(result, reference[static_cast<std::size_t>(f)], video.frame().width,
+            video.frame().height);
+  }
+  const std::string summary = std::to_string(acc.mean_px()) + " px, " +
+                              std::to_string(acc.mean_world_mm()) + " mm, presence " +
+                              std::to_string(acc.presence_agreement());
+  UT_PRINT(summary.c_str());
+  LONGS_EQUAL(kAccuracyFrames, acc.compared);
+  CHECK_TEXT(acc.mean_px() <= 2.0, summary.c_str());
+  CHECK_TEXT(acc.mean_world_mm() <= 5.0, summary.c_str());
+}
