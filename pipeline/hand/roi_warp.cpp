@@ -26,6 +26,11 @@ struct Sampler {
   }
 };
 
+int floor_to_int(float v) {
+  const int t = static_cast<int>(v);
+  return static_cast<float>(t) > v ? t - 1 : t;
+}
+
 }  // namespace
 
 bool warp_to_tensor(const RgbImageView& image, const RotatedRect& rect, int size, Border border,
@@ -54,6 +59,7 @@ bool warp_to_tensor(const RgbImageView& image, const RotatedRect& rect, int size
   // Far-away coordinates would overflow int; anything beyond this is outside any real image.
   constexpr float kLimit = 1.0e7f;
   float* o = out.data();
+  const int last_x = image.width - 1, last_y = image.height - 1;
   constexpr float kScale = 1.0f / 255.0f;
   for (int j = 0; j < size; ++j) {
     for (int i = 0; i < size; ++i) {
@@ -61,20 +67,33 @@ bool warp_to_tensor(const RgbImageView& image, const RotatedRect& rect, int size
                                  -kLimit, kLimit);
       const float y = std::clamp(y00 + dyi * static_cast<float>(i) + dyj * static_cast<float>(j),
                                  -kLimit, kLimit);
-      const float fx = std::floor(x);
-      const float fy = std::floor(y);
-      const int ix = static_cast<int>(fx);
-      const int iy = static_cast<int>(fy);
-      const float ax = x - fx;
-      const float ay = y - fy;
-      float acc[3] = {0, 0, 0};
-      sampler.add(ix, iy, (1 - ax) * (1 - ay), acc);
-      sampler.add(ix + 1, iy, ax * (1 - ay), acc);
-      sampler.add(ix, iy + 1, (1 - ax) * ay, acc);
-      sampler.add(ix + 1, iy + 1, ax * ay, acc);
-      o[0] = acc[0] * kScale;
-      o[1] = acc[1] * kScale;
-      o[2] = acc[2] * kScale;
+      // floor() by truncation: std::floor is a library call on baseline x86-64 (no SSE4.1),
+      // twice per pixel; |x|, |y| <= kLimit keeps the conversion exact and in range.
+      const int ix = floor_to_int(x);
+      const int iy = floor_to_int(y);
+      const float ax = x - static_cast<float>(ix);
+      const float ay = y - static_cast<float>(iy);
+      const float w00 = (1 - ax) * (1 - ay), w10 = ax * (1 - ay);
+      const float w01 = (1 - ax) * ay, w11 = ax * ay;
+      if (ix >= 0 && iy >= 0 && ix < last_x && iy < last_y) {
+        // All four neighbours inside (nearly every pixel of a tracked ROI): no border logic.
+        // The sums run in the same order as the sampler's, so both paths give equal values.
+        const std::uint8_t* p0 = image.data + static_cast<std::size_t>(iy) * image.stride +
+                                 3 * static_cast<std::size_t>(ix);
+        const std::uint8_t* p1 = p0 + image.stride;
+        for (int k = 0; k < 3; ++k) {
+          o[k] = (w00 * p0[k] + w10 * p0[3 + k] + w01 * p1[k] + w11 * p1[3 + k]) * kScale;
+        }
+      } else {
+        float acc[3] = {0, 0, 0};
+        sampler.add(ix, iy, w00, acc);
+        sampler.add(ix + 1, iy, w10, acc);
+        sampler.add(ix, iy + 1, w01, acc);
+        sampler.add(ix + 1, iy + 1, w11, acc);
+        o[0] = acc[0] * kScale;
+        o[1] = acc[1] * kScale;
+        o[2] = acc[2] * kScale;
+      }
       o += 3;
     }
   }
