@@ -21,8 +21,9 @@
 //                       --oracle); without it the row is skipped with a message.
 //   tracking_frame_fp16_ms, tracking_frame_int8_ms with world_error_fp16_mm, world_error_int8_mm
 //                       the landmark model's precision variants (HandTrackerOptions::precision),
-//                       full model, one thread, the same frames as tracking_frame_ms; the error
-//                       is the mean distance of the world landmarks from the fp32 run's on the
+//                       full model, one thread, interleaved frame by frame with an fp32 tracker
+//                       ("baseline" its median, "ratio" = baseline / variant); the error is the
+//                       mean distance of the world landmarks from the fp32 tracker's on the
 //                       frames where both see the hand. A variant that cannot run here (fp16 on
 //                       x86 with Debian's XNNPACK) prints why instead of a row.
 // --write-int8-ranges FILE regenerates pipeline/hand/int8_ranges.cpp and measures nothing.
@@ -67,8 +68,6 @@ struct Run {
   std::vector<double> tracking_ms;
   std::vector<double> detection_ms;
   std::vector<double> inference_ms;  // the landmark model alone, on the tracked frames' ROIs
-  std::vector<ace::hand::HandPoints> world;  // every frame, in order
-  std::vector<char> present;                 // every frame: hand_present
   double total_ms = 0;
   int frames = 0;
   int with_hand = 0;
@@ -79,13 +78,10 @@ struct Run {
 // hand so that it runs palm detection. With `floor` (the landmark model loaded on its own), each
 // tracked frame's ROI is warped into it again, untimed, and its invoke() alone is timed.
 bool play(const std::string& video_path, ace::hand::ModelVariant variant, int threads,
-          int max_frames, int force_every, Run& run,
-          ace::hand::Precision precision = ace::hand::Precision::kFp32,
-          ace::hand::Interpreter* floor = nullptr) {
+          int max_frames, int force_every, Run& run, ace::hand::Interpreter* floor = nullptr) {
   ace::hand::HandTracker tracker;
   ace::hand::HandTrackerOptions options;
   options.threads = threads;
-  options.precision = precision;
   const ace::Status s = tracker.configure(env_or("ACE_MODEL_DIR", "build/models"), variant,
                                           ace::hand::HandSide::kRight, options);
   if (!s) {
@@ -122,8 +118,6 @@ bool play(const std::string& video_path, ace::hand::ModelVariant variant, int th
       run.inference_ms.push_back(now_ms() - i0);
     }
     run.with_hand += result.hand_present ? 1 : 0;
-    run.world.push_back(result.world);
-    run.present.push_back(result.hand_present ? 1 : 0);
     ++run.frames;
     ++index;
   } while (index < max_frames && video.next());
@@ -180,46 +174,75 @@ void stop_hogs(const std::vector<pid_t>& pids) {
   for (pid_t p : pids) waitpid(p, nullptr, 0);
 }
 
-// Mean distance (mm) between the world landmarks of two runs of the same frames, over the
-// frames where both saw the hand; `both` counts those frames.
-double mean_world_error_mm(const Run& a, const Run& b, int& both) {
+// Mean distance (mm) between two results' world landmarks.
+double world_distance_mm(const ace::hand::HandResult& a, const ace::hand::HandResult& b) {
   double sum = 0;
-  both = 0;
-  const std::size_t n = std::min(a.world.size(), b.world.size());
-  for (std::size_t f = 0; f < n; ++f) {
-    if (!a.present[f] || !b.present[f]) continue;
-    double frame = 0;
-    for (std::size_t i = 0; i < ace::hand::kHandLandmarks; ++i) {
-      const double dx = a.world[f][i].x - b.world[f][i].x;
-      const double dy = a.world[f][i].y - b.world[f][i].y;
-      const double dz = a.world[f][i].z - b.world[f][i].z;
-      frame += std::sqrt(dx * dx + dy * dy + dz * dz);
-    }
-    sum += frame / static_cast<double>(ace::hand::kHandLandmarks);
-    ++both;
+  for (std::size_t i = 0; i < ace::hand::kHandLandmarks; ++i) {
+    const double dx = a.world[i].x - b.world[i].x;
+    const double dy = a.world[i].y - b.world[i].y;
+    const double dz = a.world[i].z - b.world[i].z;
+    sum += std::sqrt(dx * dx + dy * dy + dz * dz);
   }
-  return both > 0 ? 1000.0 * sum / both : 0.0;
+  return 1000.0 * sum / static_cast<double>(ace::hand::kHandLandmarks);
 }
 
-// The landmark model's precision variants on the full model, one thread, over the same frames
-// as `fp32` (their own tracking: an ROI follows the variant's own landmarks).
-void compare_precisions(const std::string& video, int max_frames, const Run& fp32) {
+// The landmark model's precision variants against fp32 (full model, one thread): the two
+// trackers take each frame in turn, the order alternating, so that both see the same load on
+// these shared cores; each follows its own landmarks, as it would in use.
+void compare_precisions(const std::string& video_path, int max_frames) {
   using ace::hand::Precision;
   for (const Precision p : {Precision::kFp16, Precision::kInt8}) {
     const std::string name = ace::hand::precision_name(p);
-    Run run;
-    if (!play(video, ace::hand::ModelVariant::kFull, 1, max_frames, 0, run, p)) {
-      std::printf("(info) %s not measured: %s\n", name.c_str(),
-                  run.error.empty() ? "the run failed" : run.error.c_str());
-      continue;
+    ace::hand::HandTracker trackers[2];  // fp32, the variant
+    bool configured = true;
+    for (int lane = 0; lane < 2 && configured; ++lane) {
+      ace::hand::HandTrackerOptions options;
+      options.precision = lane == 0 ? Precision::kFp32 : p;
+      const ace::Status s = trackers[lane].configure(env_or("ACE_MODEL_DIR", "build/models"),
+                                                     ace::hand::ModelVariant::kFull,
+                                                     ace::hand::HandSide::kRight, options);
+      if (!s) {
+        std::printf("(info) %s not measured: %s\n", name.c_str(), s.message().c_str());
+        configured = false;
+      }
     }
-    int both = 0;
-    const double error_mm = mean_world_error_mm(fp32, run, both);
-    std::printf("(info) %s: hand in %d frames, both with fp32 in %d\n", name.c_str(), run.with_hand,
-                both);
-    ace::bench::emit("hand_pipeline", "tracking_frame_" + name + "_ms",
-                     ace::bench::median(run.tracking_ms), "ms");
-    ace::bench::emit("hand_pipeline", "world_error_" + name + "_mm", error_mm, "mm");
+    ace::hand::VideoFrames video;
+    if (!configured || !video.open(video_path) || !video.next()) continue;
+    ace::hand::HandResult result[2];
+    for (ace::hand::HandTracker& t : trackers) {
+      for (int i = 0; i < 3; ++i) {
+        t.reset();
+        (void)t.process(video.frame(), 0, result[0]);
+      }
+      t.reset();
+    }
+    std::vector<double> tracking_ms[2];
+    double error_sum = 0;
+    int both = 0, index = 0;
+    do {
+      for (int k = 0; k < 2; ++k) {
+        const int lane = (index + k) % 2;
+        const double t0 = now_ms();
+        (void)trackers[lane].process(video.frame(), index, result[lane]);
+        const double ms = now_ms() - t0;
+        if (!result[lane].ran_detection) tracking_ms[lane].push_back(ms);
+      }
+      if (result[0].hand_present && result[1].hand_present) {
+        error_sum += world_distance_mm(result[0], result[1]);
+        ++both;
+      }
+      ++index;
+    } while (index < max_frames && video.next());
+    if (tracking_ms[0].empty() || tracking_ms[1].empty() || both == 0) continue;
+    const double fp32_ms = ace::bench::median(tracking_ms[0]);
+    const double variant_ms = ace::bench::median(tracking_ms[1]);
+    std::printf("(info) %s: %d frames, hand in both on %d; minimum %.2f ms (fp32 %.2f ms)\n",
+                name.c_str(), index, both,
+                *std::min_element(tracking_ms[1].begin(), tracking_ms[1].end()),
+                *std::min_element(tracking_ms[0].begin(), tracking_ms[0].end()));
+    ace::bench::emit("hand_pipeline", "tracking_frame_" + name + "_ms", variant_ms, "ms", fp32_ms,
+                     fp32_ms / variant_ms);
+    ace::bench::emit("hand_pipeline", "world_error_" + name + "_mm", error_sum / both, "mm");
   }
 }
 
@@ -250,8 +273,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   Run plain;
-  if (!play(video, ModelVariant::kFull, 1, max_frames, 0, plain, ace::hand::Precision::kFp32,
-            &floor)) {
+  if (!play(video, ModelVariant::kFull, 1, max_frames, 0, plain, &floor)) {
     std::fprintf(stderr, "bench_hand_pipeline: %s (run scripts/fetch-models)\n",
                  plain.error.c_str());
     return 1;
@@ -288,7 +310,7 @@ int main(int argc, char** argv) {
                      ace::bench::median(loaded.detection_ms), "ms");
   }
   ace::bench::emit("hand_pipeline", "video_fps", 1000.0 * plain.frames / plain.total_ms, "fps");
-  compare_precisions(video, max_frames, plain);
+  compare_precisions(video, max_frames);
 
   // The information runs use the first 120 frames: two threads on a shared 2-core machine can
   // be very slow, and the point is the comparison, not the whole video.
