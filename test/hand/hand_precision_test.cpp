@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "firmware_like/alloc_guard.hpp"
 #include "pipeline/hand/landmark_accuracy.hpp"
 #include "pipeline/hand/precision.hpp"
 #include "pipeline/hand/video_frames.hpp"
@@ -91,7 +92,7 @@ TEST(HandPrecision, Int8RefusesCustomModels) {
 }
 
 // The bound docs/hand-tracking.md gives for int8 (the accuracy goals: 2 px, 5 mm);
-// measured on these frames 1.2 px and 3.7 mm, fp32 0.42 px and 0.49 mm.
+// measured on these frames 1.2 px and 3.7 mm, fp32 0.42 px and 0.49 mm. No allocation per frame.
 TEST(HandPrecision, Int8StaysWithinItsBoundOnReferenceFrames) {
   const char* test = "Int8StaysWithinItsBoundOnReferenceFrames";
   if (!models_and_backend(test)) return;
@@ -116,7 +117,9 @@ TEST(HandPrecision, Int8StaysWithinItsBoundOnReferenceFrames) {
   HandResult result;
   for (int f = 0; f < kAccuracyFrames; ++f) {
     CHECK(video.next());
+    const ace::alloc::Scope scope;  // the int8 graph allocates nothing per frame either
     CHECK(tracker.process(video.frame(), reference[static_cast<std::size_t>(f)].frame, result));
+    LONGS_EQUAL(0, scope.allocations());
     acc.add(result, reference[static_cast<std::size_t>(f)], video.frame().width,
             video.frame().height);
   }
