@@ -3,6 +3,7 @@
 // docs/hand-tracking.md claims against the real MediaPipe landmarks (not against its own
 // output); a precision this machine cannot run fails configure with a message, never a crash.
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "pipeline/hand/video_frames.hpp"
 #include "test/hand/run_hand.hpp"
 #include "test/hand/test_data.hpp"
+#include "test/hand/tiny_model.hpp"
 
 #include <CppUTest/TestHarness.h>
 
@@ -50,6 +52,36 @@ TEST(HandPrecision, NamesParseAndOthersAreRefused) {
   }
   STRCMP_EQUAL("int8", precision_name(Precision::kInt8));
   CHECK(HandTrackerOptions{}.precision == Precision::kFp32);  // the default is unchanged
+}
+
+// The tiny model (test/hand/tiny_model.hpp: a 1x1 CONV_2D with RELU6, then LOGISTIC) in int8
+// against the hand calculation of interpreter_test.cpp. With input range [-3, 4] (scale 7/255),
+// output range [0, 6] (scale 6/255) and per-channel weight scales max|w|/127, one output may be
+// off by at most sum|w| * s_in/2 + sum|x| * s_w/2 + s_out/2: 4 * 0.0137 + 7 * 0.0118 + 0.0118
+// = 0.15 for the worst channel. The model's inputs and outputs stay fp32.
+TEST(HandPrecision, Int8TinyModelWithinItsQuantizationBound) {
+  if (!ace::hand::test::inference_available("Int8TinyModelWithinItsQuantizationBound")) return;
+  const std::vector<float> input = {1.0f, 2.0f, -1.0f, 0.5f, 3.0f, -3.0f, 0.25f, 4.0f};
+  const std::vector<float> by_hand = {0, 0, 6, 0, 0, 4.5f, 6, 0, 0, 0, 0.125f, 6};
+  const TensorRange ranges[] = {{"input", -3.0f, 4.0f}, {"conv", 0.0f, 6.0f}};
+  tflite::Model model;
+  CHECK(model.parse(ace::hand::test::build_tiny_model({})).is_ok());
+  InterpreterOptions options;
+  options.precision = Precision::kInt8;
+  options.int8_ranges = ranges;
+  Interpreter it;
+  const ace::Status s = it.load(std::move(model), options);
+  CHECK_TEXT(s.is_ok(), s.message().c_str());
+  std::copy(input.begin(), input.end(), it.input().begin());
+  CHECK(it.invoke() == InvokeStatus::kOk);
+  double largest = 0;
+  for (std::size_t i = 0; i < by_hand.size(); ++i) {
+    DOUBLES_EQUAL(by_hand[i], it.output(0)[i], 0.15);
+    DOUBLES_EQUAL(1.0 / (1.0 + std::exp(-it.output(0)[i])), it.output(1)[i], 1e-5);
+    largest = std::max(largest, std::fabs(static_cast<double>(it.output(0)[i]) - by_hand[i]));
+  }
+  // 4.5 and 0.125 are not multiples of 6/255: an exact answer would mean fp32 ran.
+  CHECK(largest > 1e-4);
 }
 
 TEST(HandPrecision, AceHandRefusesABadPrecisionBeforeOpeningAnything) {
