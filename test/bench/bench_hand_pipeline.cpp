@@ -1,8 +1,15 @@
 // Bench `hand_pipeline`: the whole hand tracker (warp, models, decoding, ROI) on the frames of
 // the reference video, one thread unless stated.
 //   tracking_frame_ms   median per-frame time while the hand is tracked (landmark model only)
+//   landmark_inference_ms  the raw inference floor, in the same run: median time of the landmark
+//                       model's invoke() alone (a second interpreter of the same model file) on
+//                       the same ROI inputs as the tracked frames
+//   tracking_overhead_ratio  tracking_frame_ms / landmark_inference_ms - 1: what the warp,
+//                       decoding and ROI add to the model (goal <= 0.15)
 //   detection_frame_ms  median per-frame time of a frame that runs palm detection first
 //                       (forced with reset() on every 10th frame)
+//   detection_frame_loaded_ms  detection_frame_ms with one busy process per core at normal
+//                       priority (goal <= 16)
 //   video_fps           frames per second of tracker time over the whole video (decoding by
 //                       ffmpeg excluded; it runs in another process)
 //   tracking_frame_2t_ms, tracking_frame_lite_ms for information (first 120 frames).
@@ -12,19 +19,34 @@
 //                       Chromium) and "ratio" = baseline / ours (> 1: ours is faster), the way
 //                       the other benches' peer ratios go. Needs /usr/bin/chromium (scripts/setup
 //                       --oracle); without it the row is skipped with a message.
+//   tracking_frame_fp16_ms, tracking_frame_int8_ms with world_error_fp16_mm, world_error_int8_mm
+//                       the landmark model's precision variants (HandTrackerOptions::precision),
+//                       full model, one thread, interleaved frame by frame with an fp32 tracker
+//                       ("baseline" its median, "ratio" = baseline / variant); the error is the
+//                       mean distance of the world landmarks from the fp32 tracker's on the
+//                       frames where both see the hand. A variant that cannot run here (fp16 on
+//                       x86 with Debian's XNNPACK) prints why instead of a row.
+// --write-int8-ranges FILE regenerates pipeline/hand/int8_ranges.cpp and measures nothing.
 // ACE_BENCH_QUICK=1 uses the first 60 frames and skips the JS peer. Needs scripts/fetch-models
 // and the reference video (test/data/); run from the top of the checkout.
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "pipeline/hand/hand_tracker.hpp"
+#include "pipeline/hand/roi_warp.hpp"
 #include "pipeline/hand/video_frames.hpp"
 #include "test/bench/bench_json.hpp"
+#include "test/bench/hand_int8_calibration.hpp"
 #include "test/bench/mediapipe_js_baseline.hpp"
 #include "test/common/test_data.hpp"
 
@@ -45,23 +67,25 @@ struct Run {
   std::vector<double> frame_ms;  // every frame, in order
   std::vector<double> tracking_ms;
   std::vector<double> detection_ms;
+  std::vector<double> inference_ms;  // the landmark model alone, on the tracked frames' ROIs
   double total_ms = 0;
   int frames = 0;
   int with_hand = 0;
+  std::string error;  // why play() returned false
 };
 
 // Plays the video through a tracker; every `force_every`-th frame (0: never) first forgets the
-// hand so that it runs palm detection.
+// hand so that it runs palm detection. With `floor` (the landmark model loaded on its own), each
+// tracked frame's ROI is warped into it again, untimed, and its invoke() alone is timed.
 bool play(const std::string& video_path, ace::hand::ModelVariant variant, int threads,
-          int max_frames, int force_every, Run& run) {
+          int max_frames, int force_every, Run& run, ace::hand::Interpreter* floor = nullptr) {
   ace::hand::HandTracker tracker;
   ace::hand::HandTrackerOptions options;
   options.threads = threads;
   const ace::Status s = tracker.configure(env_or("ACE_MODEL_DIR", "build/models"), variant,
                                           ace::hand::HandSide::kRight, options);
   if (!s) {
-    std::fprintf(stderr, "bench_hand_pipeline: %s (run scripts/fetch-models)\n",
-                 s.message().c_str());
+    run.error = s.message();
     return false;
   }
   ace::hand::VideoFrames video;
@@ -86,6 +110,13 @@ bool play(const std::string& video_path, ace::hand::ModelVariant variant, int th
     run.total_ms += ms;
     run.frame_ms.push_back(ms);
     (result.ran_detection ? run.detection_ms : run.tracking_ms).push_back(ms);
+    if (floor != nullptr && !result.ran_detection &&
+        ace::hand::warp_to_tensor(video.frame(), result.roi, ace::hand::kLandmarkInputSize,
+                                  ace::hand::Border::kReplicate, floor->input())) {
+      const double i0 = now_ms();
+      if (floor->invoke() != ace::hand::InvokeStatus::kOk) return false;
+      run.inference_ms.push_back(now_ms() - i0);
+    }
     run.with_hand += result.hand_present ? 1 : 0;
     ++run.frames;
     ++index;
@@ -124,9 +155,106 @@ void compare_with_mediapipe_js(const std::string& video, const Run& plain) {
   ace::bench::emit("hand_pipeline", "video_frame_ms", ours_ms, "ms", js_ms, js_ms / ours_ms);
 }
 
+// One busy process per core at normal priority, until stop_hogs (as bench_contention does).
+std::vector<pid_t> start_hogs(int n) {
+  std::vector<pid_t> pids;
+  for (int i = 0; i < n; ++i) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      volatile unsigned long x = 0;
+      for (;;) x = x + 1;  // killed by the parent
+    }
+    if (pid > 0) pids.push_back(pid);
+  }
+  return pids;
+}
+
+void stop_hogs(const std::vector<pid_t>& pids) {
+  for (pid_t p : pids) kill(p, SIGKILL);
+  for (pid_t p : pids) waitpid(p, nullptr, 0);
+}
+
+// Mean distance (mm) between two results' world landmarks.
+double world_distance_mm(const ace::hand::HandResult& a, const ace::hand::HandResult& b) {
+  double sum = 0;
+  for (std::size_t i = 0; i < ace::hand::kHandLandmarks; ++i) {
+    const double dx = a.world[i].x - b.world[i].x;
+    const double dy = a.world[i].y - b.world[i].y;
+    const double dz = a.world[i].z - b.world[i].z;
+    sum += std::sqrt(dx * dx + dy * dy + dz * dz);
+  }
+  return 1000.0 * sum / static_cast<double>(ace::hand::kHandLandmarks);
+}
+
+// The landmark model's precision variants against fp32 (full model, one thread): the two
+// trackers take each frame in turn, the order alternating, so that both see the same load on
+// these shared cores; each follows its own landmarks, as it would in use.
+void compare_precisions(const std::string& video_path, int max_frames) {
+  using ace::hand::Precision;
+  for (const Precision p : {Precision::kFp16, Precision::kInt8}) {
+    const std::string name = ace::hand::precision_name(p);
+    ace::hand::HandTracker trackers[2];  // fp32, the variant
+    bool configured = true;
+    for (int lane = 0; lane < 2 && configured; ++lane) {
+      ace::hand::HandTrackerOptions options;
+      options.precision = lane == 0 ? Precision::kFp32 : p;
+      const ace::Status s = trackers[lane].configure(env_or("ACE_MODEL_DIR", "build/models"),
+                                                     ace::hand::ModelVariant::kFull,
+                                                     ace::hand::HandSide::kRight, options);
+      if (!s) {
+        std::printf("(info) %s not measured: %s\n", name.c_str(), s.message().c_str());
+        configured = false;
+      }
+    }
+    ace::hand::VideoFrames video;
+    if (!configured || !video.open(video_path) || !video.next()) continue;
+    ace::hand::HandResult result[2];
+    for (ace::hand::HandTracker& t : trackers) {
+      for (int i = 0; i < 3; ++i) {
+        t.reset();
+        (void)t.process(video.frame(), 0, result[0]);
+      }
+      t.reset();
+    }
+    std::vector<double> tracking_ms[2];
+    double error_sum = 0;
+    int both = 0, index = 0;
+    do {
+      for (int k = 0; k < 2; ++k) {
+        const int lane = (index + k) % 2;
+        const double t0 = now_ms();
+        (void)trackers[lane].process(video.frame(), index, result[lane]);
+        const double ms = now_ms() - t0;
+        if (!result[lane].ran_detection) tracking_ms[lane].push_back(ms);
+      }
+      if (result[0].hand_present && result[1].hand_present) {
+        error_sum += world_distance_mm(result[0], result[1]);
+        ++both;
+      }
+      ++index;
+    } while (index < max_frames && video.next());
+    if (tracking_ms[0].empty() || tracking_ms[1].empty() || both == 0) continue;
+    const double fp32_ms = ace::bench::median(tracking_ms[0]);
+    const double variant_ms = ace::bench::median(tracking_ms[1]);
+    std::printf("(info) %s: %d frames, hand in both on %d; minimum %.2f ms (fp32 %.2f ms)\n",
+                name.c_str(), index, both,
+                *std::min_element(tracking_ms[1].begin(), tracking_ms[1].end()),
+                *std::min_element(tracking_ms[0].begin(), tracking_ms[0].end()));
+    ace::bench::emit("hand_pipeline", "tracking_frame_" + name + "_ms", variant_ms, "ms", fp32_ms,
+                     fp32_ms / variant_ms);
+    ace::bench::emit("hand_pipeline", "world_error_" + name + "_mm", error_sum / both, "mm");
+  }
+}
+
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  if (argc == 3 && std::string(argv[1]) == "--write-int8-ranges") {
+    return ace::bench::write_int8_ranges(ace::test_support::reference_video_path(),
+                                         env_or("ACE_MODEL_DIR", "build/models"), argv[2])
+               ? 0
+               : 1;
+  }
   const bool quick = env_or("ACE_BENCH_QUICK", "0") == "1";
   const std::string video = ace::test_support::reference_video_path();
   if (std::FILE* f = std::fopen(video.c_str(), "rb"); f != nullptr) {
@@ -138,8 +266,18 @@ int main() {
   const int max_frames = quick ? 60 : 1 << 30;
   using ace::hand::ModelVariant;
 
+  const std::string models = env_or("ACE_MODEL_DIR", "build/models");
+  ace::hand::Interpreter floor;
+  if (const ace::Status s = floor.load(models + "/hand_landmark_full.tflite"); !s) {
+    std::fprintf(stderr, "bench_hand_pipeline: %s\n", s.message().c_str());
+    return 1;
+  }
   Run plain;
-  if (!play(video, ModelVariant::kFull, 1, max_frames, 0, plain)) return 1;
+  if (!play(video, ModelVariant::kFull, 1, max_frames, 0, plain, &floor)) {
+    std::fprintf(stderr, "bench_hand_pipeline: %s (run scripts/fetch-models)\n",
+                 plain.error.c_str());
+    return 1;
+  }
   Run forced;
   if (!play(video, ModelVariant::kFull, 1, max_frames, 10, forced)) return 1;
   std::printf("(info) %d frames, hand in %d; %zu forced detections, hand in %d of the %d frames\n",
@@ -155,9 +293,24 @@ int main() {
               *std::min_element(forced.detection_ms.begin(), forced.detection_ms.end()));
   ace::bench::emit("hand_pipeline", "tracking_frame_ms", ace::bench::median(plain.tracking_ms),
                    "ms");
+  const double tracking_ms = ace::bench::median(plain.tracking_ms);
+  const double inference_ms = ace::bench::median(plain.inference_ms);
+  ace::bench::emit("hand_pipeline", "landmark_inference_ms", inference_ms, "ms");
+  ace::bench::emit("hand_pipeline", "tracking_overhead_ratio", tracking_ms / inference_ms - 1.0,
+                   "ratio");
   ace::bench::emit("hand_pipeline", "detection_frame_ms", ace::bench::median(forced.detection_ms),
                    "ms");
+  {
+    const std::vector<pid_t> hogs = start_hogs(static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN)));
+    Run loaded;
+    const bool ok = play(video, ModelVariant::kFull, 1, std::min(max_frames, 300), 10, loaded);
+    stop_hogs(hogs);
+    if (!ok || loaded.detection_ms.empty()) return 1;
+    ace::bench::emit("hand_pipeline", "detection_frame_loaded_ms",
+                     ace::bench::median(loaded.detection_ms), "ms");
+  }
   ace::bench::emit("hand_pipeline", "video_fps", 1000.0 * plain.frames / plain.total_ms, "fps");
+  compare_precisions(video, max_frames);
 
   // The information runs use the first 120 frames: two threads on a shared 2-core machine can
   // be very slow, and the point is the comparison, not the whole video.
