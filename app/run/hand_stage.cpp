@@ -15,13 +15,17 @@ Status HandStage::configure() {
     // pool's wake-ups; hand.threads trades that for speed on a slow CPU.
     hand::HandTrackerOptions options;
     options.threads = config_.threads;
+    options.precision = config_.precision;
     options.verify_model_digests = !config_.custom_models;
     const hand::ModelVariant variant =
         config_.model == HandModel::lite ? hand::ModelVariant::kLite : hand::ModelVariant::kFull;
     if (Status s = tracker_->configure(config_.model_dir, variant, config_.tracked_side, options);
         !s) {
-      return Status::error("hand tracker: " + s.message() +
-                           " (scripts/fetch-models downloads the models into build/models)");
+      // The tracker's messages name it already; a missing model file gets the way to fetch it.
+      const bool missing = s.message().find("cannot open model file") != std::string::npos;
+      return Status::error(
+          s.message() +
+          (missing ? " (scripts/fetch-models downloads the models into build/models)" : ""));
     }
     FrameFeederConfig vc;
     vc.path = live ? config_.input.device : config_.input.video;

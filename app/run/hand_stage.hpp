@@ -44,9 +44,10 @@ struct HandStageConfig {
   HandInputSettings input;
   std::string model_dir;  // "": the models installed with ace (resolve_model_dir)
   HandModel model = HandModel::full;
-  int threads = 1;              // inference threads of the tracker
-  bool custom_models = false;   // skip the model files' SHA-256 check
-  AppFaults* faults = nullptr;  // camera_lost goes here (optional)
+  int threads = 1;                                     // inference threads of the tracker
+  hand::Precision precision = hand::Precision::kFp32;  // the landmark model's (hand.precision)
+  bool custom_models = false;                          // skip the model files' SHA-256 check
+  AppFaults* faults = nullptr;                         // camera_lost goes here (optional)
   // Where this camera reports camera_lost among the run's cameras (with `faults`).
   FaultSiteMask* lost_cameras = nullptr;
   unsigned camera_site = 0;

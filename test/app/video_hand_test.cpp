@@ -212,6 +212,28 @@ TEST(VideoHand, FramesWithoutAHandPublishHandAbsent) {
   CHECK(stage.tracking().detections >= 4);  // no hand tracked: palm detection on every frame
 }
 
+// hand.precision reaches each camera's tracker: int8 with custom models is refused by the tracker
+// itself (its calibration fits only the stock models), so the message proves the path.
+TEST(VideoHand, TheHandPrecisionReachesTheTracker) {
+  if (!video_run_possible("TheHandPrecisionReachesTheTracker")) return;
+  app::RunConfig c = app::default_run_config();
+  c.backend = app::BackendKind::sim;
+  c.telemetry_file.clear();
+  c.hand_source = app::HandSource::video;
+  c.hand_input[1].video = reference_video();
+  c.model_dir = model_dir();
+  c.hand_precision = hand::Precision::kInt8;
+  c.hand_custom_models = true;
+  auto p = std::make_unique<app::Pipeline>();
+  const Status b = p->build(c);
+  if (!b) FAIL(b.message().c_str());
+  CHECK(p->hand_stage(1)->settings().precision == hand::Precision::kInt8);
+  const Status s = p->start();
+  CHECK_FALSE(s.is_ok());
+  STRCMP_CONTAINS("hand_right", s.message().c_str());
+  STRCMP_CONTAINS("int8 runs only the verified stock models", s.message().c_str());
+}
+
 // Left out under TSan: the whole pipeline with two-model inference then tracks too few frames in
 // the test's two seconds to judge; the stage tests above run the feeder and tracker under it.
 #ifndef __SANITIZE_THREAD__
