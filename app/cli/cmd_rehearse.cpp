@@ -7,6 +7,7 @@
 
 #include <stdlib.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -46,8 +47,15 @@ int fail(const std::string& message, int code) {
 // The pipeline against the emulators until `seconds` pass, a stop is requested, or (with
 // `until_refused`) every robot arm has been sent commands or refused its enable. With `web`, the
 // operator console serves it meanwhile (the same page and controls as `ace run --web`).
+// Pass 1 takes each arm's target after this many refused cycles, not the first: with the
+// exoskeleton held still, IK (warm-started from its last solution, within a quarter of a period)
+// has converged by then. The first target alone is a partial solution where the IK budget is
+// short (a slow board, qemu), and the second pass, seeded from it, lands elsewhere.
+constexpr std::uint64_t kSettledRefusals = 100;
+
+// `enabled`: told once when every robot arm has been sent a command (the safe enable passed).
 Status run_pass(const app::RunConfig& config, double seconds, bool until_refused, app::Pipeline& p,
-                const std::string* web = nullptr) {
+                const std::string* web = nullptr, app::Rehearsal* enabled = nullptr) {
   if (Status s = p.build(config); !s) return s;
   app::RunControl control(p, nullptr);
   app::WebBridge bridge(p, control);
@@ -67,12 +75,18 @@ Status run_pass(const app::RunConfig& config, double seconds, bool until_refused
   auto next_line = t0;
   char line[1024];
   while (std::chrono::steady_clock::now() < end && !stop_requested() && !p.failed()) {
-    bool all = true;
+    bool all = true, all_sent = true;
     for (int r = 0; r < 2; ++r) {
       app::RobotStage* s = p.robot_stage(r);
-      if (s != nullptr && s->sent() == 0 && s->enable_refusal().count == 0) all = false;
+      if (s != nullptr && s->sent() == 0 && s->enable_refusal().count < kSettledRefusals)
+        all = false;
+      if (s != nullptr && s->sent() == 0) all_sent = false;
     }
     if (until_refused && all) break;
+    if (enabled != nullptr && all_sent) {
+      enabled->release_exo();
+      enabled = nullptr;
+    }
     const auto now = std::chrono::steady_clock::now();
     if (server.running() && now >= next_line) {
       p.format_status(line, sizeof line, std::chrono::duration<double>(now - t0).count());
@@ -140,8 +154,14 @@ int rehearse(int argc, char** argv, int first) {
   // Pass 1: where does the mapping want each arm first?
   std::array<std::array<double, 7>, 2> start{};
   {
+    // At 100 Hz IK has ten times the time per cycle (a quarter of the period) to converge from
+    // the emulators' zero pose, also on a slow board or under emulation; the second pass, seeded
+    // from the converged solution, then starts exactly there at any rate.
+    app::RunConfig probe_config = config;
+    probe_config.rate_hz = std::min(config.rate_hz, 100.0);
+    probe_config.command_rate_hz = std::min(config.command_rate_hz, probe_config.rate_hz);
     app::Pipeline probe;
-    if (Status s = run_pass(config, 10.0, true, probe); !s) return fail(s.message(), 1);
+    if (Status s = run_pass(probe_config, 10.0, true, probe); !s) return fail(s.message(), 1);
     for (int r = 0; r < 2; ++r) {
       app::RobotStage* s = probe.robot_stage(r);
       if (s == nullptr) continue;
@@ -160,7 +180,7 @@ int rehearse(int argc, char** argv, int first) {
   // Pass 2: the rehearsal proper.
   app::Pipeline p;
   const std::string web = args.get("web");
-  if (Status s = run_pass(config, duration, false, p, args.has("web") ? &web : nullptr); !s)
+  if (Status s = run_pass(config, duration, false, p, args.has("web") ? &web : nullptr, &rig); !s)
     return fail(s.message(), 1);
   p.print_summary(stdout);
   const std::vector<app::Rehearsal::Received> received = rig.received();

@@ -22,7 +22,8 @@ Status HandStage::configure() {
     if (Status s = tracker_->configure(config_.model_dir, variant, config_.tracked_side, options);
         !s) {
       // The tracker's messages name it already; a missing model file gets the way to fetch it.
-      const bool missing = s.message().find("cannot open model file") != std::string::npos;
+      const bool missing = s.message().find("cannot open model file") != std::string::npos ||
+                           s.message().find("No such file") != std::string::npos;
       return Status::error(
           s.message() +
           (missing ? " (scripts/fetch-models downloads the models into build/models)" : ""));

@@ -48,7 +48,18 @@ Status Rehearsal::start_exo(RunConfig& c, const std::string& calib_dir) {
     if (!a.enabled) continue;
     const char* side = e == 0 ? "left" : "right";
     dxl::EmulatorOptions o;
-    o.motion = dxl::human_motion(static_cast<unsigned>(a.motion_seed + e));
+    // Held at the first pose until release_exo(), then on from there (no jump): the time the
+    // motion sees starts when the hold ends. Called on the emulator's thread only.
+    o.motion = [held = exo_held_,
+                motion = dxl::human_motion(static_cast<unsigned>(a.motion_seed + e)),
+                released_at = -1.0](double t, std::span<double> angles) mutable {
+      if (held->load(std::memory_order_relaxed)) {
+        motion(0.0, angles);
+        return;
+      }
+      if (released_at < 0) released_at = t;
+      motion(t - released_at, angles);
+    };
     auto emu = std::make_unique<dxl::Emulator>();
     if (Status s = emu->start(o); !s) return std::move(s).context(std::string("exo.") + side);
     calib::ArmCalibration cal;

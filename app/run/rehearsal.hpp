@@ -19,6 +19,7 @@
 // Other backends are refused with a message saying so. Set-up only.
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -43,7 +44,12 @@ class Rehearsal {
 
   // Starts the exoskeleton emulators and writes their calibrations into `calib_dir` (set as
   // ACE_CALIB_DIR); `config` then names their ptys.
+  // The emulated operator holds the exoskeleton still (at its motion's first pose) until
+  // release_exo(), as an operator holds the pose matched to the robot until it enables: both
+  // passes then see the same first target, however long the second pass takes to start.
   Status start_exo(RunConfig& config, const std::string& calib_dir);
+  // Any thread: the operator starts to move (the motion runs on from its first pose).
+  void release_exo() noexcept { exo_held_->store(false, std::memory_order_relaxed); }
   // (Re)starts the robot emulators, each robot arm at start[side] (null: all zero).
   Status start_robots(RunConfig& config, const std::array<std::array<double, 7>, 2>* start);
   void stop();
@@ -63,6 +69,7 @@ class Rehearsal {
   Status start_h1_dds(RunConfig& config, const std::array<std::array<double, 7>, 2>* start);
 
   std::array<std::unique_ptr<dxl::Emulator>, 2> exo_;
+  std::shared_ptr<std::atomic<bool>> exo_held_ = std::make_shared<std::atomic<bool>>(true);
   std::array<std::unique_ptr<xarm::MockServer>, 2> xarm_;
   std::unique_ptr<unitree::SimServer> unitree_;
   std::unique_ptr<h1dds::H1SimServer> h1_dds_;

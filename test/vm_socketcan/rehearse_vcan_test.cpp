@@ -80,11 +80,9 @@ TEST(RehearseVcan, TheH1CanConfigurationServesEachArmOnItsOwnVcanAndCommandsBoth
                "loops: {rate_hz: 250, vision_rate_hz: 10, command_rate_hz: 125}");
   replace_once(config, "  source: serial\n", "  source: serial\n  stale_after_ms: 200\n");
   // A wide enable threshold, as dds_hw_config_test.cpp gives the emulated operator. Measured
-  // here (every run): in the first pass the left arm's first target lay within 0.1 rad of the
-  // emulators' zero pose, so it enabled (2 commands sent, no refusal) and that pass found no
-  // target for it; the rehearsal proper started its motors at zero again, where its first
-  // target was 1.265 rad off on joint 3. Why the two passes' first targets differ here and not
-  // on the build machine is not established (docs/bring-up.md section 4).
+  // here before the rehearsal held the operator still and let its first pass's IK converge: the
+  // left arm's first target 1.265 rad off on joint 3 in the second pass. With those fixes the
+  // configuration's 0.1 rad still fails in this VM; why is not established (docs/bring-up.md).
   replace_once(config, "  enable_threshold: 0.1\n",
                "  enable_threshold: 2.0\n  watchdog_ms: 500\n");
   replace_all(config, "stale_after_ms: 20}", "stale_after_ms: 400}");
