@@ -145,7 +145,8 @@ async function main() {
     const errors = [];
     page.on('pageerror', (e) => errors.push(String(e)));
     await page.goto(url, { waitUntil: 'load' });
-    await page.waitForFunction(() => Number(document.body.dataset.updates ?? 0) >= 3, { timeout: 10000 });
+    // The first WebGL frames compile their shaders on the CPU (SwiftShader): seconds on a busy machine.
+    await page.waitForFunction(() => Number(document.body.dataset.updates ?? 0) >= 3, { timeout: 30000 });
     const text = (id) => page.$eval(`#${id}`, (e) => e.textContent);
     const api = async () => (await fetch(`${url}api/state`)).json();
 
