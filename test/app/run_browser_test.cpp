@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <string>
 
 #include "test/app/run_child.hpp"
@@ -69,6 +70,14 @@ TEST(ConsolePage, InHeadlessChromiumAgainstTheSimulatedRig) {
   const std::string ace_binary = ace::app_test::RunChild::own_ace_binary();
   if (ace_binary.empty()) {
     ace::test_support::report_skip("this variant has no ace binary to run (cross build)");
+    return;
+  }
+  // The page under test is the same in every variant, and the release variant runs it: a
+  // sanitized `ace` beside Chromium drawing WebGL on the CPU (SwiftShader) and CI compiling the
+  // next variant missed the page's deadlines (state updates, the 120 s watchdog).
+  if (const char* san = std::getenv("ACE_SANITIZER"); san != nullptr && *san != '\0') {
+    ace::test_support::report_skip(std::string("the browser test runs in the release variant (") +
+                                   san + " build: too slow beside Chromium's CPU WebGL)");
     return;
   }
   std::string out;
