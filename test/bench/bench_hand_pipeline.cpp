@@ -30,8 +30,6 @@
 // ACE_BENCH_QUICK=1 uses the first 60 frames and skips the JS peer. Needs scripts/fetch-models
 // and the reference video (test/data/); run from the top of the checkout.
 
-#include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -45,6 +43,7 @@
 #include "pipeline/hand/hand_tracker.hpp"
 #include "pipeline/hand/roi_warp.hpp"
 #include "pipeline/hand/video_frames.hpp"
+#include "test/bench/ace_run_child.hpp"
 #include "test/bench/bench_json.hpp"
 #include "test/bench/hand_int8_calibration.hpp"
 #include "test/bench/mediapipe_js_baseline.hpp"
@@ -153,25 +152,6 @@ void compare_with_mediapipe_js(const std::string& video, const Run& plain) {
       "%.1f ms\n",
       js_ms, *std::min_element(js.frame_ms.begin(), js.frame_ms.end()), js.frame_ms[0]);
   ace::bench::emit("hand_pipeline", "video_frame_ms", ours_ms, "ms", js_ms, js_ms / ours_ms);
-}
-
-// One busy process per core at normal priority, until stop_hogs (as bench_contention does).
-std::vector<pid_t> start_hogs(int n) {
-  std::vector<pid_t> pids;
-  for (int i = 0; i < n; ++i) {
-    const pid_t pid = fork();
-    if (pid == 0) {
-      volatile unsigned long x = 0;
-      for (;;) x = x + 1;  // killed by the parent
-    }
-    if (pid > 0) pids.push_back(pid);
-  }
-  return pids;
-}
-
-void stop_hogs(const std::vector<pid_t>& pids) {
-  for (pid_t p : pids) kill(p, SIGKILL);
-  for (pid_t p : pids) waitpid(p, nullptr, 0);
 }
 
 // Mean distance (mm) between two results' world landmarks.
@@ -301,10 +281,11 @@ int main(int argc, char** argv) {
   ace::bench::emit("hand_pipeline", "detection_frame_ms", ace::bench::median(forced.detection_ms),
                    "ms");
   {
-    const std::vector<pid_t> hogs = start_hogs(static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN)));
+    const std::vector<pid_t> hogs =
+        ace::bench::start_hogs(static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN)));
     Run loaded;
     const bool ok = play(video, ModelVariant::kFull, 1, std::min(max_frames, 300), 10, loaded);
-    stop_hogs(hogs);
+    ace::bench::stop_hogs(hogs);
     if (!ok || loaded.detection_ms.empty()) return 1;
     ace::bench::emit("hand_pipeline", "detection_frame_loaded_ms",
                      ace::bench::median(loaded.detection_ms), "ms");
