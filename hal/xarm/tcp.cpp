@@ -48,9 +48,7 @@ int connect_to(const std::string& host, std::uint16_t port, Nanos timeout, robot
   if (err == EINPROGRESS) {
     pollfd p{fd, POLLOUT, 0};
     const Nanos deadline = monotonic_now() + timeout;
-    do {
-      rc = poll_until(&p, 1, deadline);
-    } while (rc < 0 && errno == EINTR);
+    rc = poll_until(&p, 1, deadline);  // it retries after EINTR itself
     if (rc == 0) {
       ::close(fd);
       error = RobotError::ConnectTimeout;
@@ -136,13 +134,7 @@ Io send_some(int fd, std::span<const std::uint8_t> bytes, std::size_t& sent) noe
 
 bool wait_readable(int fd, Nanos timeout) noexcept {
   pollfd p{fd, POLLIN, 0};
-  const Nanos deadline = monotonic_now() + timeout;
-  for (;;) {
-    const int rc = poll_until(&p, 1, deadline);
-    if (rc > 0) return true;
-    if (rc == 0) return false;
-    if (errno != EINTR) return false;
-  }
+  return poll_until(&p, 1, monotonic_now() + timeout) > 0;  // it retries after EINTR itself
 }
 
 void close_fd(int& fd) noexcept {
