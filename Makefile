@@ -9,6 +9,9 @@
 #   make format | format-check
 #   make install PREFIX=/usr/local [DESTDIR=stage]
 #                             the binary, robot files, configs, hand models and docs
+#   make deb [CROSS=aarch64-linux-gnu-]
+#                             the Debian package ace-rt_<version>_<arch>.deb in <variant>/deb/
+#   make deb-test [CROSS=…]   lintian, its contents, and ace run from a dpkg --root install
 #
 # Variants live side by side: build/ (host release), build/asan, build/tsan, build/aarch64.
 
@@ -41,15 +44,30 @@ ifneq ($(CROSS),)
   else
     $(error unsupported CROSS=$(CROSS); the supported target is aarch64-linux-gnu-)
   endif
-  # Target libraries (CppUTest and friends) come from a private sysroot of Debian arm64
-  # packages made by scripts/setup; the C and C++ runtime come with the cross compiler.
-  SYSROOT ?= /opt/ace-rt/sysroot-aarch64
+  # Target libraries come from a private ARM64 root of Debian arm64 packages with every
+  # dependency resolved (scripts/arm64-sysroot, made by scripts/setup); the C library and C++
+  # standard headers come with the cross compiler, the runtime (libc6, libstdc++6) from the root.
+  SYSROOT ?= /opt/ace-rt/arm64-root
   TARGET_LIBDIR := $(SYSROOT)/usr/lib/$(TRIPLE)
-  # The emulated loader finds libc in the toolchain's tree and the project's libraries in the
-  # sysroot.
-  EMU ?= qemu-aarch64-static -L /usr/$(TRIPLE) -E LD_LIBRARY_PATH=$(TARGET_LIBDIR)
-  CPPUTEST_CFLAGS := -isystem $(SYSROOT)/usr/include
+  TARGET_INCDIR := $(SYSROOT)/usr/include
+  # The emulated loader and every library it loads come from the root, as on a Debian board.
+  EMU ?= qemu-aarch64-static -L $(SYSROOT)
+  CPPUTEST_CFLAGS :=
   CPPUTEST_LIBS := $(TARGET_LIBDIR)/libCppUTest.a $(TARGET_LIBDIR)/libCppUTestExt.a
+  PKG_CONFIG := PKG_CONFIG_SYSROOT_DIR=$(SYSROOT) \
+    PKG_CONFIG_LIBDIR=$(TARGET_LIBDIR)/pkgconfig:$(SYSROOT)/usr/share/pkgconfig pkg-config
+  # Tests read this to run a frame subset where a whole video under the emulator would take
+  # minutes (each such test says so).
+  export ACE_EMULATED := qemu-aarch64
+  # bench_footprint starts the ARM64 `ace` through the emulator (an emulated process cannot
+  # exec an ARM64 binary itself: no binfmt handler is registered on the build machine).
+  export ACE_EMU := $(EMU)
+  # Mesa's llvmpipe JIT crashes under qemu-user (SIGSEGV in SimRenderer.WritesAPng); softpipe,
+  # from the same driver package, interprets instead. On a board llvmpipe (or the GPU) is used.
+  export GALLIUM_DRIVER ?= softpipe
+  # Qt does not find its plugins in the root by itself under qemu-user (`ace hand --show` on the
+  # offscreen platform): name the folder.
+  export QT_PLUGIN_PATH ?= $(SYSROOT)/usr/lib/$(TRIPLE)/qt5/plugins
 else
   VARIANT := $(if $(SAN),$(SAN),release)
   EMU ?=
@@ -60,6 +78,8 @@ else
     CPPUTEST_CFLAGS += -DCPPUTEST_MEM_LEAK_DETECTION_DISABLED
   endif
   CPPUTEST_LIBS := $(shell pkg-config --libs cpputest 2>/dev/null || echo -lCppUTest -lCppUTestExt)
+  TARGET_INCDIR := /usr/include
+  PKG_CONFIG := pkg-config
 endif
 
 ifeq ($(VARIANT),release)
@@ -118,7 +138,10 @@ CPPFLAGS := -I. -isystem /usr/include/eigen3 -DEIGEN_MPL2_ONLY -D_GNU_SOURCE
 CXXFLAGS := -std=c++20 $(OPT) $(DEBUG) $(WARN) $(if $(filter tsan,$(SAN)),$(TSAN_WARN)) -fno-plt -pthread $(SAN_FLAGS) -MMD -MP
 LDFLAGS := -pthread $(SAN_FLAGS)
 ifneq ($(CROSS),)
-  LDFLAGS += -L$(TARGET_LIBDIR) -Wl,-rpath-link,$(TARGET_LIBDIR)
+  # The root's headers after the project's own: -isystem keeps their warnings out of -Werror.
+  CPPFLAGS += -isystem $(TARGET_INCDIR)/$(TRIPLE) -isystem $(TARGET_INCDIR)
+  # Some Debian libraries live in /usr/lib itself (armadillo, hdf4-alt, ogdi: GDAL, under OpenCV).
+  LDFLAGS += -L$(TARGET_LIBDIR) -Wl,-rpath-link,$(TARGET_LIBDIR) -Wl,-rpath-link,$(SYSROOT)/usr/lib
 endif
 LDLIBS := -ldl
 
@@ -136,17 +159,23 @@ LIB_DIRS := firmware_like robots hal pipeline calib app
 #                                       waits for the generated headers (order-only)
 LIB_PKGS :=
 LIB_LDLIBS :=
+# What the variant's headers offer, for the module.mk files: the same decision for the host and
+# the ARM64 root (TARGET_INCDIR, PKG_CONFIG). OpenCV: the host's libopencv-dev has a .pc file; the
+# root holds only the module packages the project uses, whose headers say the same.
+OPENCV_INCDIR := $(TARGET_INCDIR)/opencv4
+ifneq ($(wildcard $(OPENCV_INCDIR)/opencv2/core.hpp),)
+  HAVE_OPENCV := 1
+  OPENCV_CFLAGS := -isystem $(OPENCV_INCDIR) \
+    $(if $(and $(TRIPLE),$(wildcard $(TARGET_INCDIR)/$(TRIPLE)/opencv4)),-isystem $(TARGET_INCDIR)/$(TRIPLE)/opencv4)
+else
+  HAVE_OPENCV :=
+endif
 BENCH_CPPFLAGS :=
 GEN := build/gen
 GEN_SRCS :=
 GEN_HDRS :=
 include $(sort $(shell find $(LIB_DIRS) test -name module.mk 2>/dev/null))
 
-ifneq ($(CROSS),)
-  PKG_CONFIG := PKG_CONFIG_SYSROOT_DIR=$(SYSROOT) PKG_CONFIG_LIBDIR=$(TARGET_LIBDIR)/pkgconfig:$(SYSROOT)/usr/share/pkgconfig pkg-config
-else
-  PKG_CONFIG := pkg-config
-endif
 ifneq ($(strip $(LIB_PKGS)),)
   PKG_CFLAGS := $(shell $(PKG_CONFIG) --cflags $(LIB_PKGS))
   PKG_LIBS := $(shell $(PKG_CONFIG) --libs $(LIB_PKGS))
@@ -200,7 +229,7 @@ BENCH_COMMON_OBJS := $(call obj,$(filter-out $(BENCH_MAINS),$(BENCH_SRCS)))
 BENCH_BINS := $(patsubst test/bench/%.cpp,$(OUT)/bench/%,$(BENCH_MAINS))
 
 # ---- rules -----------------------------------------------------------------------------------
-.PHONY: all lib tests test check-layers install bench asan tsan fuzz fuzz-run format format-check clean help
+.PHONY: all lib tests test check-layers install deb deb-test bench asan tsan fuzz fuzz-run format format-check clean help
 .DEFAULT_GOAL := all
 
 all: $(ACE_BIN) $(TEST_BINS)
@@ -302,6 +331,19 @@ DESTDIR ?=
 install: $(ACE_BIN)
 	$(Q)scripts/install --prefix "$(PREFIX)" $(if $(DESTDIR),--destdir "$(DESTDIR)") --binary $(ACE_BIN)
 
+# The Debian package of this variant: $(OUT)/deb/ace-rt_<version>_<arch>.deb (scripts/package/).
+DEB_ARCH := $(if $(CROSS),arm64,$(shell dpkg --print-architecture 2>/dev/null || echo amd64))
+deb: $(ACE_BIN)
+	$(Q)rm -f $(OUT)/deb/ace-rt_*_$(DEB_ARCH).deb
+	$(Q)scripts/package/build-deb --binary $(ACE_BIN) --arch $(DEB_ARCH) --out $(OUT)/deb \
+	  $(if $(CROSS),--sysroot $(SYSROOT))
+
+# lintian, the package's contents, and `ace run --duration 3` from a dpkg --root install of it
+# (under qemu-aarch64 in a copy of the ARM64 root for CROSS); last line "N passed, M failed".
+deb-test: deb
+	$(Q)scripts/package/test-deb --sysroot $(or $(SYSROOT),/opt/ace-rt/arm64-root) \
+	  $(OUT)/deb/ace-rt_*_$(DEB_ARCH).deb
+
 bench: $(BENCH_BINS)
 	@mkdir -p build/bench
 	@EMU="$(EMU)" scripts/run-benches $(BENCH_BINS)
@@ -336,6 +378,6 @@ clean:
 	rm -rf build/obj build/libunity build/testunity build/lib build/bin build/test build/asan build/tsan build/aarch64
 
 help:
-	@sed -n '1,16p' Makefile
+	@sed -n '1,19p' Makefile
 
 -include $(shell find $(OUT)/obj -name '*.d' 2>/dev/null)

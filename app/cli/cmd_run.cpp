@@ -613,6 +613,9 @@ int run(int argc, char** argv, int first) {
       std::fflush(stdout);
     } else if (!args.has("quiet") && now >= next_plain) {
       std::printf("%s\n", line);
+      // A pipe or the journal is block-buffered: without the flush the line would arrive
+      // kilobytes later, not once a second.
+      std::fflush(stdout);
       next_plain += kNanosPerSecond;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));

@@ -1,13 +1,13 @@
 # gRPC services (Debian libgrpc++-dev, protobuf-compiler-grpc). Code generated from
 # pipeline/grpc/proto/*.proto by protoc and grpc_cpp_plugin goes to build/gen/ and into the
-# library; the Python messages and stubs for the test client go to build/gen/py/. gRPC is not in
-# the ARM64 sysroot: cross builds, and hosts without the library or the generators, compile
+# library; the Python messages and stubs for the test client go to build/gen/py/. The ARM64 build
+# links the root's libgrpc++ and libprotobuf (the same Debian versions as the host's generators,
+# so the generated code fits both). Hosts without the library or the generators compile
 # pipeline/grpc/ without it and starting a server fails with a clear message.
 GRPC_PROTOC := $(shell command -v protoc 2>/dev/null)
 GRPC_CPP_PLUGIN := $(shell command -v grpc_cpp_plugin 2>/dev/null)
-ifeq ($(CROSS),)
-  ifneq ($(and $(GRPC_PROTOC),$(GRPC_CPP_PLUGIN)),)
-    ifeq ($(shell pkg-config --exists grpc++ protobuf && echo yes),yes)
+ifneq ($(and $(GRPC_PROTOC),$(GRPC_CPP_PLUGIN)),)
+    ifeq ($(shell $(PKG_CONFIG) --exists grpc++ protobuf && echo yes),yes)
       LIB_PKGS += grpc++ protobuf
       CPPFLAGS += -DACE_HAVE_GRPC -isystem $(GEN)
       GRPC_PROTOS := $(wildcard pipeline/grpc/proto/*.proto)
@@ -39,4 +39,3 @@ ifeq ($(CROSS),)
       .SECONDARY: $(GEN_SRCS) $(GEN_HDRS) $(GRPC_PY)
     endif
   endif
-endif

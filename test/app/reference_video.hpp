@@ -8,6 +8,7 @@
 #include <string>
 
 #include "pipeline/hand/interpreter.hpp"
+#include "test/common/emulated.hpp"
 #include "test/common/skip.hpp"
 #include "test/common/test_data.hpp"
 
@@ -39,6 +40,14 @@ inline bool video_run_possible(const char* test) {
     why = "no hand models in " + model_dir() + " (scripts/fetch-models)";
   } else if (!hand::Interpreter::backend_available()) {
     why = "this build has no XNNPACK backend";
+  } else if (const char* emu = ace::test_support::emulator_name(); emu != nullptr) {
+    // The whole pipeline paces the video in real time; under qemu-aarch64 a full-model frame
+    // takes about a second, so the tracker sees a frame or two in each test's window. ARM64
+    // inference is checked frame by frame instead (test/hand: Arm64Agreement, LandmarkAccuracy,
+    // HandTracker), and `ace run --video` by the footprint bench.
+    why = std::string("under ") + emu +
+          " a full-model frame takes about a second: the real-time video pipeline cannot keep "
+          "pace (test/hand checks ARM64 inference frame by frame)";
   }
   if (why.empty()) return true;
   (void)test;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "test/app/run_child.hpp"
+#include "test/common/emulated.hpp"
 #include "test/common/rgb_checks.hpp"
 #include "test/recorder/temp_dir.hpp"
 
@@ -119,8 +120,11 @@ TEST(RunRender, FramesOfTheMovingArmsAndTheLoopsStayAllocationFree) {
   ace::recorder::test::TempDir dir;
   const std::string frames = dir.file("frames");
   RunChild child;
+  // Under qemu-aarch64 the renderer is Mesa's softpipe, interpreted: a frame takes about a
+  // second there, so the run is longer to write at least two.
+  const char* seconds = ace::test_support::under_emulator() ? "8" : "2.5";
   CHECK_TRUE(
-      child.start({"--config", sim_config(dir), "--duration", "2.5", "--no-gesture", "--quiet",
+      child.start({"--config", sim_config(dir), "--duration", seconds, "--no-gesture", "--quiet",
                    "--render", frames, "--render-fps", "5", "--render-size", "160x120"},
                   false));
   const int rc = child.wait_exit(120);  // llvmpipe under a sanitizer renders slowly

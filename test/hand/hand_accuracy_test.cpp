@@ -3,13 +3,17 @@
 // MediaPipe JS computed in Chromium (scripts/mediapipe-oracle), stored as
 // test/fixtures/hand/human_hand_video_full.csv. Goals from the hand-tracking issue: mean image
 // error <= 2 px at 1280x720, mean world error <= 5 mm, the same hand/no-hand decision on
-// >= 98% of frames.
+// >= 98% of frames. Under qemu-aarch64 (ACE_EMULATED, the cross Makefile) only the first
+// kAccuracyEmulatedFrames frames run, against the same goals: a full-model frame takes about a
+// second there; Arm64Agreement compares the ARM64 output with the host's landmark by landmark.
 
+#include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "pipeline/hand/landmark_accuracy.hpp"
 #include "pipeline/hand/video_frames.hpp"
+#include "test/common/emulated.hpp"
 #include "test/hand/test_data.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -20,6 +24,7 @@ using ace::hand::test::skip_because;
 namespace {
 
 constexpr const char* kFixture = "test/fixtures/hand/human_hand_video_full.csv";
+constexpr std::size_t kAccuracyEmulatedFrames = 20;
 
 }  // namespace
 
@@ -77,12 +82,15 @@ TEST(LandmarkAccuracy, MatchesMediapipeOnEveryFrameOfTheReferenceVideo) {
   CHECK(video.open(video_path).is_ok());
   LandmarkAccuracy acc;
   HandResult result;
-  for (const ReferenceFrame& ref : reference) {
+  const std::size_t frames =
+      ace::test_support::under_emulator() ? kAccuracyEmulatedFrames : reference.size();
+  for (std::size_t f = 0; f < frames; ++f) {
+    const ReferenceFrame& ref = reference[f];
     CHECK(video.next());
     CHECK(tracker.process(video.frame(), ref.frame, result));
     acc.add(result, ref, video.frame().width, video.frame().height);
   }
-  LONGS_EQUAL(621, acc.frames);
+  LONGS_EQUAL(frames, acc.frames);
   const std::string summary = std::to_string(acc.mean_px()) + " px, " +
                               std::to_string(acc.mean_world_mm()) + " mm, presence " +
                               std::to_string(acc.presence_agreement());

@@ -10,6 +10,7 @@
 #include "firmware_like/alloc_guard.hpp"
 #include "pipeline/hand/hand_tracker.hpp"
 #include "pipeline/hand/video_frames.hpp"
+#include "test/common/emulated.hpp"
 #include "test/hand/test_data.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -21,6 +22,9 @@ using ace::hand::test::skip_because;
 namespace {
 
 constexpr int kFrames = 45;
+// Under qemu-aarch64 a full-model frame takes about two seconds: the first 12 frames there (one
+// detection, then tracking), which still cover every check below.
+constexpr int kEmulatedFrames = 12;
 
 std::string model_dir() {
   const char* dir = std::getenv("ACE_MODEL_DIR");
@@ -89,7 +93,8 @@ TEST(HandTracker, DetectsThenTracksTheHandInTheReferenceVideo) {
   HandResult r;
   int detections = 0;
   float previous_wrist_x = 0, previous_wrist_y = 0;
-  for (int i = 0; i < kFrames; ++i) {
+  const int frames = ace::test_support::under_emulator() ? kEmulatedFrames : kFrames;
+  for (int i = 0; i < frames; ++i) {
     CHECK(video.next());
     const RgbImageView frame = video.frame();
     LONGS_EQUAL(1280, frame.width);
