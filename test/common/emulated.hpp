@@ -13,6 +13,8 @@ inline const char* emulator_name() {
   return e != nullptr && *e != '\0' ? e : nullptr;
 }
 
-inline bool under_emulator() { return emulator_name() != nullptr; }
+inline bool under_emulator() {
+  return emulator_name() != nullptr;
+}
 
 }  // namespace ace::test_support

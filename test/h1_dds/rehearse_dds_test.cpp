@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "hal/dds/dds.hpp"
+#include "test/common/emulated.hpp"
 #include "test/common/rehearse_run.hpp"
 #include "test/common/skip.hpp"
 
@@ -25,6 +26,15 @@ void teardown() override {
 TEST(RehearseDds, TheH1DdsHardwareConfigurationCommandsBothArms) {
   if (!ace::dds::available()) {
     ace::test_support::report_skip("this build has no Cyclone DDS");
+    return;
+  }
+  if (ace::test_support::under_emulator()) {
+    // Measured: beside Cyclone's threads the 1 kHz loop ran 552 of its 2000 cycles, the left
+    // arm's safe enable was refused (IK's partial first target) and the in-process simulator's
+    // state reports missed the real backend's report timeout (robot_link_lost).
+    ace::test_support::report_skip(
+        "under qemu-user the rehearsal's 1 kHz loop gets about a quarter of its cycles beside "
+        "Cyclone DDS; the x86-64 variants run this test (test/h1_dds's link tests run here)");
     return;
   }
   std::string out;
