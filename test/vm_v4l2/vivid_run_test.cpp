@@ -39,8 +39,15 @@ std::string ensure_ptys() {
 app::RunConfig vivid_run_config(const std::string& node) {
   app::RunConfig c = app::default_run_config();
   c.backend = app::BackendKind::sim;
-  c.rate_hz = 250.0;  // the emulated guest: a light control loop beside the tracker
-  c.command_rate_hz = 250.0;
+  // The emulated guest has one vCPU: a light control loop beside the tracker. The thread plan
+  // gives the control loop the CPU first, so under a sanitizer (every cycle several times
+  // slower) it is lighter still, or the tracker saw fewer than 2 frames in 60 s.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  c.rate_hz = 100.0;
+#else
+  c.rate_hz = 250.0;
+#endif
+  c.command_rate_hz = c.rate_hz;
   c.vision_rate_hz = 25.0;
   c.mapping.hold_cycles = 25;
   c.mapping.ramp_cycles = 25;
