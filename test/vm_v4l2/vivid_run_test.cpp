@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <memory>
@@ -39,15 +40,8 @@ std::string ensure_ptys() {
 app::RunConfig vivid_run_config(const std::string& node) {
   app::RunConfig c = app::default_run_config();
   c.backend = app::BackendKind::sim;
-  // The emulated guest has one vCPU: a light control loop beside the tracker. The thread plan
-  // gives the control loop the CPU first, so under a sanitizer (every cycle several times
-  // slower) it is lighter still, or the tracker saw fewer than 2 frames in 60 s.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-  c.rate_hz = 100.0;
-#else
-  c.rate_hz = 250.0;
-#endif
-  c.command_rate_hz = c.rate_hz;
+  c.rate_hz = 250.0;  // the emulated guest: a light control loop beside the tracker
+  c.command_rate_hz = 250.0;
   c.vision_rate_hz = 25.0;
   c.mapping.hold_cycles = 25;
   c.mapping.ramp_cycles = 25;
@@ -64,6 +58,17 @@ app::RunConfig vivid_run_config(const std::string& node) {
 }
 
 // Waits (bounded) until `done()`; sleeps 50 ms between looks.
+// Under a sanitizer a palm-detection frame in the emulated guest took 33 s (measured with ASan;
+// 1 to 2 s without): the tests then ask for one tracked frame, not two, and wait three times as
+// long for what waits on a detection in flight.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr std::uint64_t kTrackedFrames = 1;
+constexpr int kDetectionWaitMs = 150000;
+#else
+constexpr std::uint64_t kTrackedFrames = 2;
+constexpr int kDetectionWaitMs = 60000;
+#endif
+
 template <typename F>
 bool wait_until(F done, int timeout_ms) {
   for (int t = 0; t < timeout_ms; t += 50) {
@@ -106,11 +111,22 @@ TEST(VividRun, TheCameraFeedsTheHandStageAndTheLoopsAllocateNothing) {
   STRCMP_CONTAINS("YUYV 320x180, 25 fps", hand.feeder()->description().c_str());
   // A few tracked frames (palm detection takes long in the emulated guest), within a bound.
   CHECK(wait_until([&] { return hand.feeder()->counters().offered >= 10; }, 20000));
-  CHECK(wait_until([&] { return p->hand_stage(1)->tracking().frames >= 2; }, 60000));
+  const bool tracked = wait_until(
+      [&] { return p->hand_stage(1)->tracking().frames >= kTrackedFrames; }, kDetectionWaitMs);
+  {
+    const app::HandTrackingCounters t = hand.tracking();
+    const app::FrameFeederCounters f = hand.feeder()->counters();
+    const std::string seen = "tracked " + std::to_string(t.frames) + " (" +
+                             std::to_string(t.detections) + " detections, slowest " +
+                             std::to_string(t.tracker_max / 1000000) + " ms); offered " +
+                             std::to_string(f.offered) + ", written " + std::to_string(f.written) +
+                             ", superseded " + std::to_string(f.superseded);
+    CHECK_TEXT(tracked, seen.c_str());
+  }
   p->stop();
   const app::HandTrackingCounters& t = hand.tracking();
   const app::FrameFeederCounters f = hand.feeder()->counters();
-  CHECK(t.frames >= 2);
+  CHECK(t.frames >= kTrackedFrames);
   LONGS_EQUAL(0, t.with_hand);  // colour bars: no hand
   CHECK(t.detections >= 1);
   CHECK(f.offered >= 10);
@@ -132,7 +148,8 @@ TEST(VividRun, AnUnpluggedCameraRaisesCameraLostAndCaptureResumes) {
   CHECK_TRUE_TEXT(err.empty(), err.c_str());
   CHECK(wait_until([&] { return feeder.camera_lost(); }, 5000));
   // The vision loop sees it within its cycle, after any palm detection in flight.
-  CHECK(wait_until([&] { return p->faults().latched(app::AppFault::CameraLost); }, 30000));
+  CHECK(wait_until([&] { return p->faults().latched(app::AppFault::CameraLost); },
+                   kDetectionWaitMs / 2));
   CHECK_FALSE(camera::test::wait_for_capture_node(5 * kNanosPerSecond).empty());
   const std::uint64_t before = feeder.counters().offered;
   CHECK(wait_until([&] { return !feeder.camera_lost() && feeder.counters().offered > before; },
