@@ -7,7 +7,8 @@
 //   cameras  two camera trackers (--video and --video-left on the reference video, full models)
 //            and recording (--record, JPEG frames), 20 s (quick: 8 s)
 // and the installed size of the variant's package (<variant>/deb/*.deb, `make deb`), when built.
-// Goal: peak_rss_mb <= 1024, so the product fits a 2 GB board with room to spare.
+// Goal: peak_rss_mb <= 1024, so the product fits a 2 GB board with room to spare. The ARM64
+// variant names its rows arm64.<run>.<metric>.
 //
 // Under qemu-aarch64 (the cross variant's `make bench`) the child is started through
 // $ACE_EMU (the emulator command the cross Makefile exports, since the emulated bench cannot
@@ -31,6 +32,14 @@
 #include "test/bench/bench_json.hpp"
 
 namespace {
+
+// The ARM64 variant's rows carry the architecture, so that both builds' figures can sit in one
+// results file: "arm64.sim.peak_rss_mb" beside "sim.peak_rss_mb".
+#if defined(__aarch64__)
+constexpr const char* kArch = "arm64.";
+#else
+constexpr const char* kArch = "";
+#endif
 
 constexpr const char* kVideo = "test/data/reference/media/human_hand_video.mp4";
 
@@ -97,8 +106,8 @@ bool report(const char* run, const Footprint& fp) {
     std::fprintf(stderr, "footprint: the %s run failed (exit %d)\n", run, fp.exit_code);
     return false;
   }
-  ace::bench::emit("footprint", std::string(run) + ".rss_mb", fp.rss_mb, "MiB");
-  ace::bench::emit("footprint", std::string(run) + ".peak_rss_mb", fp.peak_rss_mb, "MiB");
+  ace::bench::emit("footprint", kArch + std::string(run) + ".rss_mb", fp.rss_mb, "MiB");
+  ace::bench::emit("footprint", kArch + std::string(run) + ".peak_rss_mb", fp.peak_rss_mb, "MiB");
   if (fp.peak_rss_mb > 1024)
     std::fprintf(stderr, "footprint: %s peak %.0f MiB is over the 1024 MiB goal\n", run,
                  fp.peak_rss_mb);
@@ -118,9 +127,9 @@ void report_package_size() {
     const bool got = std::fgets(buf, sizeof buf, p) != nullptr;
     pclose(p);
     if (!got) return;
-    ace::bench::emit("footprint", "package.installed_mb", std::strtod(buf, nullptr) / 1024.0,
-                     "MiB");
-    ace::bench::emit("footprint", "package.deb_mb",
+    ace::bench::emit("footprint", kArch + std::string("package.installed_mb"),
+                     std::strtod(buf, nullptr) / 1024.0, "MiB");
+    ace::bench::emit("footprint", kArch + std::string("package.deb_mb"),
                      static_cast<double>(entry.file_size()) / (1024.0 * 1024.0), "MiB");
     return;
   }
