@@ -22,15 +22,17 @@ TEST(RunJournal, ThePlainStatusLineArrivesWhileTheRunGoesOn) {
   CHECK_TEXT(child.output().find(" 5.0 s | control") == std::string::npos, child.output().c_str());
   CHECK_TEXT(child.output().find("summary (") == std::string::npos, child.output().c_str());
   child.signal(SIGINT);
-  LONGS_EQUAL(0, child.wait_exit(60));
+  const int rc = child.wait_exit(60);
+  if (rc != 0) FAIL(("exit " + std::to_string(rc) + ": " + child.output()).c_str());
   CHECK(child.output().find(" 1.0 s | control") != std::string::npos);
 }
 
 TEST(RunJournal, QuietPrintsNoStatusLine) {
   RunChild child;
   CHECK_TRUE(child.start({"--duration", "2.5", "--no-keys", "--no-gesture", "--quiet"}, false));
-  LONGS_EQUAL(0, child.wait_exit(60));
+  const int rc = child.wait_exit(60);
   const std::string& out = child.output();
+  if (rc != 0) FAIL(("exit " + std::to_string(rc) + ": " + out).c_str());
   CHECK_TEXT(out.find("ace run: ") != std::string::npos, out.c_str());
   CHECK_TEXT(out.find("summary (") != std::string::npos, out.c_str());
   CHECK_TEXT(out.find(" s | control") == std::string::npos, out.c_str());
