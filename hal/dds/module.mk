@@ -3,16 +3,11 @@
 # (hal/dds/idl/*.idl) through Debian's idlc at build time: idlc writes C, which is compiled as
 # C++ (its one C11-only spelling, _Alignof, mapped to alignof) into build/gen/ and the library.
 # Built only where the library and idlc are present: host builds after scripts/setup, and the
-# ARM64 build once its sysroot carries cyclonedds. Elsewhere hal/dds compiles as a stub whose
-# every open fails with a clear message, and the h1_dds backend is refused at configure.
+# ARM64 build from its root's cyclonedds-dev (the Makefile's PKG_CONFIG looks there). Elsewhere
+# hal/dds compiles as a stub whose every open fails with a clear message, and the h1_dds
+# backend is refused at configure.
 DDS_IDLC := $(shell command -v idlc 2>/dev/null)
-ifeq ($(CROSS),)
-  DDS_FOUND := $(shell pkg-config --exists CycloneDDS && echo yes)
-else
-  DDS_FOUND := $(shell PKG_CONFIG_SYSROOT_DIR=$(SYSROOT) \
-    PKG_CONFIG_LIBDIR=$(TARGET_LIBDIR)/pkgconfig:$(SYSROOT)/usr/share/pkgconfig \
-    pkg-config --exists CycloneDDS && echo yes)
-endif
+DDS_FOUND := $(shell $(PKG_CONFIG) --exists CycloneDDS && echo yes)
 ifneq ($(and $(DDS_IDLC),$(DDS_FOUND)),)
   LIB_PKGS += CycloneDDS
   CPPFLAGS += -DACE_HAVE_CYCLONEDDS -isystem $(GEN)

@@ -30,7 +30,6 @@
 #include <CppUTest/TestHarness.h>
 
 using namespace ace::hand;
-using ace::hand::test::skip_because;
 
 namespace {
 
@@ -61,18 +60,9 @@ void write_fixture_line(std::FILE* out, int frame, const HandResult& r, int widt
 TEST_GROUP(Arm64Agreement){};
 
 TEST(Arm64Agreement, LandmarksMatchTheHostsFrameByFrame) {
-  const char* test = "LandmarksMatchTheHostsFrameByFrame";
-  if (!ace::hand::test::inference_available(test)) return;
-  if (ace::hand::test::model_path("palm_detection_full.tflite").empty()) {
-    skip_because(test, "models absent: run scripts/fetch-models");
-    return;
-  }
-  std::string why;
-  const std::string video_path = ace::hand::test::reference_video(why);
-  if (video_path.empty()) {
-    skip_because(test, why);
-    return;
-  }
+  const std::string video_path = ace::hand::test::tracker_video_or_skip(
+      "LandmarksMatchTheHostsFrameByFrame", "palm_detection_full.tflite");
+  if (video_path.empty()) return;
   const char* writing = std::getenv("ACE_WRITE_HOST_FIXTURE");
   const bool write = writing != nullptr && *writing == '1';
 
@@ -86,10 +76,9 @@ TEST(Arm64Agreement, LandmarksMatchTheHostsFrameByFrame) {
                      : ace::test_support::under_emulator() ? kAgreementEmulatedFrames
                                                            : kHostFixtureFrames;
 
-  const char* dir = std::getenv("ACE_MODEL_DIR");
   HandTracker tracker;
-  const ace::Status s = tracker.configure(dir != nullptr && *dir != '\0' ? dir : "build/models",
-                                          ModelVariant::kFull, HandSide::kRight);
+  const ace::Status s =
+      tracker.configure(ace::hand::test::model_dir(), ModelVariant::kFull, HandSide::kRight);
   CHECK_TEXT(s.is_ok(), s.message().c_str());
   VideoFrames video;
   CHECK(video.open(video_path).is_ok());

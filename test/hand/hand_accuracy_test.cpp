@@ -7,7 +7,6 @@
 // kAccuracyEmulatedFrames frames run, against the same goals: a full-model frame takes about a
 // second there; Arm64Agreement compares the ARM64 output with the host's landmark by landmark.
 
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -19,7 +18,6 @@
 #include <CppUTest/TestHarness.h>
 
 using namespace ace::hand;
-using ace::hand::test::skip_because;
 
 namespace {
 
@@ -56,27 +54,17 @@ TEST(LandmarkAccuracy, MetricsOfConstructedFrames) {
 }
 
 TEST(LandmarkAccuracy, MatchesMediapipeOnEveryFrameOfTheReferenceVideo) {
-  const char* test = "MatchesMediapipeOnEveryFrameOfTheReferenceVideo";
-  if (!ace::hand::test::inference_available(test)) return;
-  if (ace::hand::test::model_path("palm_detection_full.tflite").empty()) {
-    skip_because(test, "models absent: run scripts/fetch-models");
-    return;
-  }
-  std::string why;
-  const std::string video_path = ace::hand::test::reference_video(why);
-  if (video_path.empty()) {
-    skip_because(test, why);
-    return;
-  }
+  const std::string video_path = ace::hand::test::tracker_video_or_skip(
+      "MatchesMediapipeOnEveryFrameOfTheReferenceVideo", "palm_detection_full.tflite");
+  if (video_path.empty()) return;
   std::vector<ReferenceFrame> reference;
   const ace::Status rs = load_reference_landmarks(kFixture, reference);
   CHECK_TEXT(rs.is_ok(), rs.message().c_str());
   LONGS_EQUAL(621, reference.size());
 
-  const char* dir = std::getenv("ACE_MODEL_DIR");
   HandTracker tracker;
-  const ace::Status s = tracker.configure(dir != nullptr && *dir != '\0' ? dir : "build/models",
-                                          ModelVariant::kFull, HandSide::kRight);
+  const ace::Status s =
+      tracker.configure(ace::hand::test::model_dir(), ModelVariant::kFull, HandSide::kRight);
   CHECK_TEXT(s.is_ok(), s.message().c_str());
   VideoFrames video;
   CHECK(video.open(video_path).is_ok());

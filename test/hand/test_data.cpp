@@ -25,7 +25,7 @@ std::string env_or(const char* name, const char* fallback) {
 }  // namespace
 
 std::string model_path(const std::string& file) {
-  const std::string path = env_or("ACE_MODEL_DIR", "build/models") + "/" + file;
+  const std::string path = model_dir() + "/" + file;
   return exists(path) ? path : "";
 }
 
@@ -46,6 +46,22 @@ std::string reference_video(std::string& why) {
     why = video + " not found";
     return "";
   }
+  return video;
+}
+
+std::string model_dir() {
+  return env_or("ACE_MODEL_DIR", "build/models");
+}
+
+std::string tracker_video_or_skip(const std::string& test, const std::string& palm_model) {
+  if (!inference_available(test)) return "";
+  if (model_path(palm_model).empty()) {
+    skip_because(test, "models absent: run scripts/fetch-models");
+    return "";
+  }
+  std::string why;
+  const std::string video = reference_video(why);
+  if (video.empty()) skip_because(test, why);
   return video;
 }
 

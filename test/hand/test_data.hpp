@@ -22,6 +22,13 @@ bool inference_available(const std::string& test);
 // `why` set when it is missing.
 std::string reference_video(std::string& why);
 
+// The model folder (ACE_MODEL_DIR, else build/models).
+std::string model_dir();
+
+// For a test that runs the tracker on the reference video: its path once inference, the named
+// palm model and the video are all here, else "" after printing the skip notice.
+std::string tracker_video_or_skip(const std::string& test, const std::string& palm_model);
+
 // A 224x224 RGB crop around the hand in frame 310 of the reference video (right hand, palm
 // to the camera, fingers up). False with `why` set when the video or ffmpeg is missing.
 bool hand_crop_224(std::vector<std::uint8_t>& rgb, std::string& why);
