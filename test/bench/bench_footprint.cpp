@@ -8,7 +8,8 @@
 //            and recording (--record, JPEG frames), 20 s (quick: 8 s)
 // and the installed size of the variant's package (<variant>/deb/*.deb, `make deb`), when built.
 // Goal: peak_rss_mb <= 1024, so the product fits a 2 GB board with room to spare. The ARM64
-// variant names its rows arm64.<run>.<metric>.
+// variant names its rows arm64.<run>.<metric>. The cameras run's figures are also the plain
+// rss_mb and peak_rss_mb rows (the goal's).
 //
 // Under qemu-aarch64 (the cross variant's `make bench`) the child is started through
 // $ACE_EMU (the emulator command the cross Makefile exports, since the emulated bench cannot
@@ -108,6 +109,11 @@ bool report(const char* run, const Footprint& fp) {
   }
   ace::bench::emit("footprint", kArch + std::string(run) + ".rss_mb", fp.rss_mb, "MiB");
   ace::bench::emit("footprint", kArch + std::string(run) + ".peak_rss_mb", fp.peak_rss_mb, "MiB");
+  // The whole product (two trackers and recording) is the figure the goal speaks of.
+  if (std::string(run) == "cameras") {
+    ace::bench::emit("footprint", kArch + std::string("rss_mb"), fp.rss_mb, "MiB");
+    ace::bench::emit("footprint", kArch + std::string("peak_rss_mb"), fp.peak_rss_mb, "MiB");
+  }
   if (fp.peak_rss_mb > 1024)
     std::fprintf(stderr, "footprint: %s peak %.0f MiB is over the 1024 MiB goal\n", run,
                  fp.peak_rss_mb);
