@@ -38,6 +38,7 @@ constexpr cli::Option kOptions[] = {
     {"timeout", "SECONDS", "camera: give up when no frame arrives for this long", "3"},
     {"show", nullptr, "show a live window with the skeleton, fps and latency (q or Esc closes)"},
     {"model", "full|lite", "landmark and palm model variant", "full"},
+    {"detector", "full|lite", "the palm detector's variant, if not --model's"},
     {"side", "right|left", "the hand to follow", "right"},
     {"models", "DIR",
      "model folder (default: the models installed with ace; ACE_MODEL_DIR overrides)"},
@@ -193,6 +194,9 @@ int hand(int argc, char** argv, int first) {
   const std::string side = args.get("side");
   if (model != "full" && model != "lite") return fail(Status::error("--model: full or lite"));
   if (side != "right" && side != "left") return fail(Status::error("--side: right or left"));
+  const std::string detector = args.has("detector") ? args.get("detector") : model;
+  if (detector != "full" && detector != "lite")
+    return fail(Status::error("--detector: full or lite"));
   long frames_limit = 0, threads = 1;
   if (Status s = args.get_int("frames", frames_limit); !s) return fail(s);
   if (Status s = args.get_int("threads", threads); !s) return fail(s);
@@ -215,6 +219,7 @@ int hand(int argc, char** argv, int first) {
   options.mirrored_image = args.has("mirrored");
   options.verify_model_digests = !args.has("custom-models");
   options.precision = *precision;
+  options.detector = detector == "full" ? hand::ModelVariant::kFull : hand::ModelVariant::kLite;
   hand::HandTracker tracker;
   if (Status s = tracker.configure(
           args.get("models"),
@@ -336,8 +341,9 @@ int hand(int argc, char** argv, int first) {
     return exit_code != 0 ? exit_code : 1;
   }
 
-  std::printf("ace hand: %s, model %s (%s), %s hand, %ld thread(s)\n", source_cfg.path.c_str(),
-              model.c_str(), hand::precision_name(*precision), side.c_str(), threads);
+  std::printf("ace hand: %s, model %s (%s), detector %s, %s hand, %ld thread(s)\n",
+              source_cfg.path.c_str(), model.c_str(), hand::precision_name(*precision),
+              detector.c_str(), side.c_str(), threads);
   std::printf("  frames                 %d (%dx%d)%s\n", frames, last.width, last.height,
               stop_requested() ? ", stopped by a signal"
               : window_closed  ? ", window closed"

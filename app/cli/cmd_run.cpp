@@ -242,6 +242,9 @@ constexpr cli::Option kOptions[] = {
      "640x480"},
     {"telemetry", "FILE", "latency telemetry file written at exit (overrides telemetry.file)",
      nullptr},
+    {"hand-detector", "full|lite",
+     "the palm detector's model (overrides hand.detector; default: the landmark model's)",
+     nullptr},
     {"hand-precision", "fp32|fp16|int8",
      "the hand landmark model's arithmetic (overrides hand.precision; docs/hand-tracking.md)",
      nullptr},
@@ -462,6 +465,11 @@ int run(int argc, char** argv, int first) {
   if (args.has("fifo")) config.control_fifo_priority = static_cast<int>(fifo);
   if (args.has("cpu")) config.control_cpu = static_cast<int>(cpu);
   if (args.has("telemetry")) config.telemetry_file = args.get("telemetry");
+  if (args.has("hand-detector")) {
+    const std::string d = args.get("hand-detector");
+    if (d != "full" && d != "lite") return fail("--hand-detector: full or lite", 2);
+    config.hand_detector = d == "lite" ? app::HandModel::lite : app::HandModel::full;
+  }
   if (args.has("hand-precision")) {
     const auto precision = hand::parse_precision(args.get("hand-precision"));
     if (!precision) return fail("--hand-precision: fp32, fp16 or int8", 2);

@@ -16,6 +16,10 @@ Status HandStage::configure() {
     hand::HandTrackerOptions options;
     options.threads = config_.threads;
     options.precision = config_.precision;
+    if (config_.detector) {
+      options.detector = *config_.detector == HandModel::lite ? hand::ModelVariant::kLite
+                                                             : hand::ModelVariant::kFull;
+    }
     options.verify_model_digests = !config_.custom_models;
     const hand::ModelVariant variant =
         config_.model == HandModel::lite ? hand::ModelVariant::kLite : hand::ModelVariant::kFull;

@@ -20,6 +20,7 @@
 #include <atomic>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "app/run/app_faults.hpp"
@@ -44,6 +45,7 @@ struct HandStageConfig {
   HandInputSettings input;
   std::string model_dir;  // "": the models installed with ace (resolve_model_dir)
   HandModel model = HandModel::full;
+  std::optional<HandModel> detector;  // the palm detector's model; unset: `model`
   int threads = 1;                                     // inference threads of the tracker
   hand::Precision precision = hand::Precision::kFp32;  // the landmark model's (hand.precision)
   bool custom_models = false;                          // skip the model files' SHA-256 check

@@ -97,6 +97,7 @@ Status Pipeline::build_exo(int e) {
     if (input != nullptr) h.input = *input;
     h.model_dir = config_.model_dir;
     h.model = config_.hand_model;
+    h.detector = config_.hand_detector;
     h.threads = config_.hand_threads;
     h.precision = config_.hand_precision;
     h.custom_models = config_.hand_custom_models;

@@ -508,15 +508,18 @@ Status read_all(const YamlMap& root, RunConfig& c) {
   YamlMap hand;
   if (Status s = root.map("hand", hand); !s) return s;
   if (Status s =
-          hand.check_keys({"source", "video", "model_dir", "model", "threads", "precision",
+          hand.check_keys({"source", "video", "model_dir", "model", "detector", "threads", "precision",
                            "custom_models", "stale_after_ms", "script_phase_s", "left", "right"});
       !s)
     return s;
   std::string hand_source = to_string(c.hand_source), hand_model = to_string(c.hand_model);
   std::string hand_precision = hand::precision_name(c.hand_precision);
+  std::string hand_detector =
+      c.hand_detector ? to_string(*c.hand_detector) : std::string();
   for (Status s : {hand.read_choice("source", hand_source, {"scripted", "video", "camera", "none"}),
                    hand.read("video", c.hand_input[1].video), hand.read("model_dir", c.model_dir),
                    hand.read_choice("model", hand_model, {"full", "lite"}),
+                   hand.read_choice("detector", hand_detector, {"full", "lite"}),
                    hand.read("threads", c.hand_threads, 1, 16),
                    hand.read_choice("precision", hand_precision, {"fp32", "fp16", "int8"}),
                    hand.read("custom_models", c.hand_custom_models),
@@ -537,6 +540,8 @@ Status read_all(const YamlMap& root, RunConfig& c) {
                   : hand_source == "none"   ? HandSource::none
                                             : HandSource::scripted;
   c.hand_model = hand_model == "lite" ? HandModel::lite : HandModel::full;
+  if (!hand_detector.empty())
+    c.hand_detector = hand_detector == "lite" ? HandModel::lite : HandModel::full;
   c.hand_precision = hand::parse_precision(hand_precision).value_or(hand::Precision::kFp32);
   if (c.hand_source == HandSource::video || c.hand_source == HandSource::camera) {
     const bool video = c.hand_source == HandSource::video;

@@ -5,6 +5,7 @@
 // Errors name the file, the line, the key and the accepted values.
 
 #include <Eigen/Dense>
+#include <optional>
 
 #include <string>
 #include <vector>
@@ -184,6 +185,8 @@ struct RunConfig {
   HandInputSettings hand_input[2];  // indexed by mapping::Side of the exoskeleton arm
   std::string model_dir;            // "": the models installed with ace (resolve_model_dir)
   HandModel hand_model = HandModel::full;
+  // The palm detector's model (hand.detector: full | lite); unset: hand.model's.
+  std::optional<HandModel> hand_detector;
   int hand_threads = 1;  // inference threads per tracker
   // The landmark model's arithmetic (hand.precision: fp32 | fp16 | int8; docs/hand-tracking.md).
   hand::Precision hand_precision = hand::Precision::kFp32;

@@ -55,10 +55,13 @@ Status HandTracker::configure(const std::string& model_dir, ModelVariant variant
       !(options.min_tracking >= 0 && options.min_tracking <= 1)) {
     return Status::error("hand tracker: confidences must lie in [0, 1]");
   }
-  const std::string suffix = variant == ModelVariant::kFull ? "_full.tflite" : "_lite.tflite";
+  const auto suffix = [](ModelVariant v) {
+    return v == ModelVariant::kFull ? "_full.tflite" : "_lite.tflite";
+  };
   const std::string dir = resolve_model_dir(model_dir);
-  const std::string palm_file = dir + "/palm_detection" + suffix;
-  const std::string lm_file = dir + "/hand_landmark" + suffix;
+  const std::string palm_file =
+      dir + "/palm_detection" + suffix(options.detector.value_or(variant));
+  const std::string lm_file = dir + "/hand_landmark" + suffix(variant);
   if (options.verify_model_digests) {
     for (const std::string* file : {&palm_file, &lm_file}) {
       if (Status s = check_model_digest(*file); !s) return std::move(s).context("hand tracker");

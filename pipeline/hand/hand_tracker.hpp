@@ -8,6 +8,7 @@
 //
 // configure() loads both models and allocates everything; process() allocates nothing.
 
+#include <optional>
 #include <string>
 
 #include "firmware_like/clock.hpp"
@@ -38,6 +39,9 @@ struct HandTrackerOptions {
   // (its activation ranges are calibrated for them); kFp16 fails configure where this XNNPACK
   // and CPU cannot run it. Measured trade-offs: docs/hand-tracking.md, "Precision".
   Precision precision = Precision::kFp32;
+  // The palm detector's model; unset: the landmark model's variant. The lite detector with the
+  // full landmark model shortens the frames that run detection (docs/hand-tracking.md).
+  std::optional<ModelVariant> detector;
 };
 
 struct HandResult {

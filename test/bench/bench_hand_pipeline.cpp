@@ -10,6 +10,9 @@
 //                       (forced with reset() on every 10th frame)
 //   detection_frame_loaded_ms  detection_frame_ms with one busy process per core at normal
 //                       priority (goal <= 16)
+//   detection_frame_lite_detector_ms, detection_frame_lite_detector_loaded_ms  the same with
+//                       the lite palm detector and the full landmark model
+//                       (HandTrackerOptions::detector), "baseline" the full detector's figure
 //   video_fps           frames per second of tracker time over the whole video (decoding by
 //                       ffmpeg excluded; it runs in another process)
 //   tracking_frame_2t_ms, tracking_frame_lite_ms for information (first 120 frames).
@@ -37,6 +40,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -77,10 +81,12 @@ struct Run {
 // hand so that it runs palm detection. With `floor` (the landmark model loaded on its own), each
 // tracked frame's ROI is warped into it again, untimed, and its invoke() alone is timed.
 bool play(const std::string& video_path, ace::hand::ModelVariant variant, int threads,
-          int max_frames, int force_every, Run& run, ace::hand::Interpreter* floor = nullptr) {
+          int max_frames, int force_every, Run& run, ace::hand::Interpreter* floor = nullptr,
+          std::optional<ace::hand::ModelVariant> detector = std::nullopt) {
   ace::hand::HandTracker tracker;
   ace::hand::HandTrackerOptions options;
   options.threads = threads;
+  options.detector = detector;
   const ace::Status s = tracker.configure(env_or("ACE_MODEL_DIR", "build/models"), variant,
                                           ace::hand::HandSide::kRight, options);
   if (!s) {
@@ -281,14 +287,37 @@ int main(int argc, char** argv) {
   ace::bench::emit("hand_pipeline", "detection_frame_ms", ace::bench::median(forced.detection_ms),
                    "ms");
   {
+    Run forced_lite;
+    if (play(video, ModelVariant::kFull, 1, max_frames, 10, forced_lite, nullptr,
+             ModelVariant::kLite) &&
+        !forced_lite.detection_ms.empty()) {
+      const double full_ms = ace::bench::median(forced.detection_ms);
+      const double lite_ms = ace::bench::median(forced_lite.detection_ms);
+      ace::bench::emit("hand_pipeline", "detection_frame_lite_detector_ms", lite_ms, "ms", full_ms,
+                       full_ms / lite_ms);
+      std::printf("(info) lite detector, full landmarks: hand in %d of %d frames (full: %d)\n",
+                  forced_lite.with_hand, forced_lite.frames, forced.with_hand);
+    }
+  }
+  {
     const std::vector<pid_t> hogs =
         ace::bench::start_hogs(static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN)));
-    Run loaded;
-    const bool ok = play(video, ModelVariant::kFull, 1, std::min(max_frames, 300), 10, loaded);
+    // The full detector, then the lite detector with the full landmark model, under the same
+    // load, one after the other.
+    Run loaded, loaded_lite;
+    const int frames = std::min(max_frames, 300);
+    const bool ok = play(video, ModelVariant::kFull, 1, frames, 10, loaded);
+    const bool ok_lite = play(video, ModelVariant::kFull, 1, frames, 10, loaded_lite, nullptr,
+                              ModelVariant::kLite);
     ace::bench::stop_hogs(hogs);
     if (!ok || loaded.detection_ms.empty()) return 1;
-    ace::bench::emit("hand_pipeline", "detection_frame_loaded_ms",
-                     ace::bench::median(loaded.detection_ms), "ms");
+    const double full_ms = ace::bench::median(loaded.detection_ms);
+    ace::bench::emit("hand_pipeline", "detection_frame_loaded_ms", full_ms, "ms");
+    if (ok_lite && !loaded_lite.detection_ms.empty()) {
+      const double lite_ms = ace::bench::median(loaded_lite.detection_ms);
+      ace::bench::emit("hand_pipeline", "detection_frame_lite_detector_loaded_ms", lite_ms, "ms",
+                       full_ms, full_ms / lite_ms);
+    }
   }
   ace::bench::emit("hand_pipeline", "video_fps", 1000.0 * plain.frames / plain.total_ms, "fps");
   compare_precisions(video, max_frames);

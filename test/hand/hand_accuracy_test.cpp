@@ -87,3 +87,56 @@ TEST(LandmarkAccuracy, MatchesMediapipeOnEveryFrameOfTheReferenceVideo) {
   CHECK_TEXT(acc.mean_world_mm() <= 5.0, summary.c_str());
   CHECK_TEXT(acc.presence_agreement() >= 0.98, summary.c_str());
 }
+
+// The lite palm detector with the full landmark model (HandTrackerOptions::detector), the
+// option that shortens detection frames: detection forced on every 10th frame, so that a tenth
+// of the ROIs come from the detector, against the same goals; the full detector under the same
+// forcing is printed beside it.
+TEST(LandmarkAccuracy, TheLiteDetectorWithFullLandmarksMeetsTheGoals) {
+  const char* test = "TheLiteDetectorWithFullLandmarksMeetsTheGoals";
+  if (!ace::hand::test::inference_available(test)) return;
+  if (ace::hand::test::model_path("palm_detection_lite.tflite").empty()) {
+    skip_because(test, "models absent: run scripts/fetch-models");
+    return;
+  }
+  std::string why;
+  const std::string video_path = ace::hand::test::reference_video(why);
+  if (video_path.empty()) {
+    skip_because(test, why);
+    return;
+  }
+  std::vector<ReferenceFrame> reference;
+  const ace::Status rs = load_reference_landmarks(kFixture, reference);
+  CHECK_TEXT(rs.is_ok(), rs.message().c_str());
+  const char* dir = std::getenv("ACE_MODEL_DIR");
+  const std::string models = dir != nullptr && *dir != '\0' ? dir : "build/models";
+  const std::size_t frames =
+      ace::test_support::under_emulator() ? kAccuracyEmulatedFrames : reference.size();
+  std::string summary;
+  LandmarkAccuracy with_lite;
+  for (const ModelVariant detector : {ModelVariant::kFull, ModelVariant::kLite}) {
+    HandTrackerOptions options;
+    options.detector = detector;
+    HandTracker tracker;
+    const ace::Status s = tracker.configure(models, ModelVariant::kFull, HandSide::kRight, options);
+    CHECK_TEXT(s.is_ok(), s.message().c_str());
+    VideoFrames video;
+    CHECK(video.open(video_path).is_ok());
+    LandmarkAccuracy acc;
+    HandResult result;
+    for (std::size_t f = 0; f < frames; ++f) {
+      if (f % 10 == 0) tracker.reset();
+      CHECK(video.next());
+      CHECK(tracker.process(video.frame(), reference[f].frame, result));
+      acc.add(result, reference[f], video.frame().width, video.frame().height);
+    }
+    summary += std::string(detector == ModelVariant::kLite ? "lite" : "full") + " detector: " +
+               std::to_string(acc.mean_px()) + " px, " + std::to_string(acc.mean_world_mm()) +
+               " mm, presence " + std::to_string(acc.presence_agreement()) + "; ";
+    if (detector == ModelVariant::kLite) with_lite = acc;
+  }
+  UT_PRINT(summary.c_str());
+  CHECK_TEXT(with_lite.mean_px() <= 2.0, summary.c_str());
+  CHECK_TEXT(with_lite.mean_world_mm() <= 5.0, summary.c_str());
+  CHECK_TEXT(with_lite.presence_agreement() >= 0.98, summary.c_str());
+}
