@@ -50,6 +50,8 @@ constexpr cli::Option kOptions[] = {
      "gives; fp16 needs an XNNPACK and CPU that run it",
      "fp32"},
     {"mirrored", nullptr, "the video is mirrored (selfie view)"},
+    {"split-detection", nullptr,
+     "a frame that finds a palm leaves the landmarks to the next frame (one model per frame)"},
     {"custom-models", nullptr,
      "admit model files other than the verified MediaPipe ones (their SHA-256 is not checked)"},
     {"annotated", "FILE", "write the video with the skeleton and the ROI drawn (MP4)"},
@@ -217,6 +219,7 @@ int hand(int argc, char** argv, int first) {
   hand::HandTrackerOptions options;
   options.threads = static_cast<int>(threads);
   options.mirrored_image = args.has("mirrored");
+  options.split_detection = args.has("split-detection");
   options.verify_model_digests = !args.has("custom-models");
   options.precision = *precision;
   options.detector = detector == "full" ? hand::ModelVariant::kFull : hand::ModelVariant::kLite;
@@ -341,9 +344,10 @@ int hand(int argc, char** argv, int first) {
     return exit_code != 0 ? exit_code : 1;
   }
 
-  std::printf("ace hand: %s, model %s (%s), detector %s, %s hand, %ld thread(s)\n",
+  std::printf("ace hand: %s, model %s (%s), detector %s%s, %s hand, %ld thread(s)\n",
               source_cfg.path.c_str(), model.c_str(), hand::precision_name(*precision),
-              detector.c_str(), side.c_str(), threads);
+              detector.c_str(), options.split_detection ? " (split frames)" : "", side.c_str(),
+              threads);
   std::printf("  frames                 %d (%dx%d)%s\n", frames, last.width, last.height,
               stop_requested() ? ", stopped by a signal"
               : window_closed  ? ", window closed"

@@ -18,8 +18,9 @@ Status HandStage::configure() {
     options.precision = config_.precision;
     if (config_.detector) {
       options.detector = *config_.detector == HandModel::lite ? hand::ModelVariant::kLite
-                                                             : hand::ModelVariant::kFull;
+                                                              : hand::ModelVariant::kFull;
     }
+    options.split_detection = config_.split_detection;
     options.verify_model_digests = !config_.custom_models;
     const hand::ModelVariant variant =
         config_.model == HandModel::lite ? hand::ModelVariant::kLite : hand::ModelVariant::kFull;

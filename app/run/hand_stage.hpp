@@ -45,7 +45,8 @@ struct HandStageConfig {
   HandInputSettings input;
   std::string model_dir;  // "": the models installed with ace (resolve_model_dir)
   HandModel model = HandModel::full;
-  std::optional<HandModel> detector;  // the palm detector's model; unset: `model`
+  std::optional<HandModel> detector;                   // the palm detector's model; unset: `model`
+  bool split_detection = false;                        // HandTrackerOptions::split_detection
   int threads = 1;                                     // inference threads of the tracker
   hand::Precision precision = hand::Precision::kFp32;  // the landmark model's (hand.precision)
   bool custom_models = false;                          // skip the model files' SHA-256 check

@@ -98,6 +98,7 @@ Status Pipeline::build_exo(int e) {
     h.model_dir = config_.model_dir;
     h.model = config_.hand_model;
     h.detector = config_.hand_detector;
+    h.split_detection = config_.hand_split_detection;
     h.threads = config_.hand_threads;
     h.precision = config_.hand_precision;
     h.custom_models = config_.hand_custom_models;

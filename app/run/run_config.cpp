@@ -507,15 +507,14 @@ Status read_all(const YamlMap& root, RunConfig& c) {
 
   YamlMap hand;
   if (Status s = root.map("hand", hand); !s) return s;
-  if (Status s =
-          hand.check_keys({"source", "video", "model_dir", "model", "detector", "threads", "precision",
-                           "custom_models", "stale_after_ms", "script_phase_s", "left", "right"});
+  if (Status s = hand.check_keys({"source", "video", "model_dir", "model", "detector",
+                                  "split_detection", "threads", "precision", "custom_models",
+                                  "stale_after_ms", "script_phase_s", "left", "right"});
       !s)
     return s;
   std::string hand_source = to_string(c.hand_source), hand_model = to_string(c.hand_model);
   std::string hand_precision = hand::precision_name(c.hand_precision);
-  std::string hand_detector =
-      c.hand_detector ? to_string(*c.hand_detector) : std::string();
+  std::string hand_detector = c.hand_detector ? to_string(*c.hand_detector) : std::string();
   for (Status s : {hand.read_choice("source", hand_source, {"scripted", "video", "camera", "none"}),
                    hand.read("video", c.hand_input[1].video), hand.read("model_dir", c.model_dir),
                    hand.read_choice("model", hand_model, {"full", "lite"}),
@@ -523,6 +522,7 @@ Status read_all(const YamlMap& root, RunConfig& c) {
                    hand.read("threads", c.hand_threads, 1, 16),
                    hand.read_choice("precision", hand_precision, {"fp32", "fp16", "int8"}),
                    hand.read("custom_models", c.hand_custom_models),
+                   hand.read("split_detection", c.hand_split_detection),
                    hand.read("stale_after_ms", c.hand_stale_after_ms, 1.0, 10000.0),
                    hand.read("script_phase_s", c.script_phase_s, 0.1, 3600.0),
                    read_hand_input(hand, "left", c.hand_input[0]),

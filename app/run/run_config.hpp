@@ -185,8 +185,13 @@ struct RunConfig {
   HandInputSettings hand_input[2];  // indexed by mapping::Side of the exoskeleton arm
   std::string model_dir;            // "": the models installed with ace (resolve_model_dir)
   HandModel hand_model = HandModel::full;
-  // The palm detector's model (hand.detector: full | lite); unset: hand.model's.
-  std::optional<HandModel> hand_detector;
+  // The palm detector's model (hand.detector: full | lite); unset: hand.model's. Lite by
+  // default, and split_detection on: together they bound the frame that runs detection by one
+  // model's inference, 10 ms under a busy process per core instead of 24 ms, at the same
+  // accuracy (docs/hand-tracking.md, "Detection frames"). MediaPipe's own pipeline: full, false.
+  std::optional<HandModel> hand_detector = HandModel::lite;
+  // hand.split_detection: a frame that finds a palm leaves the landmarks to the next frame.
+  bool hand_split_detection = true;
   int hand_threads = 1;  // inference threads per tracker
   // The landmark model's arithmetic (hand.precision: fp32 | fp16 | int8; docs/hand-tracking.md).
   hand::Precision hand_precision = hand::Precision::kFp32;

@@ -148,6 +148,10 @@ bool HandTracker::process(const RgbImageView& image, Nanos capture_stamp, HandRe
   if (!tracking_) {
     if (!detect(image, result)) return false;
     if (result.palm_score == 0) return true;
+    if (options_.split_detection) {
+      tracking_ = true;  // the landmark model confirms the palm on the next frame
+      return true;
+    }
   }
   const RotatedRect roi = next_roi_;
   if (!warp_to_tensor(image, roi, kLandmarkInputSize, Border::kReplicate, landmark_.input())) {

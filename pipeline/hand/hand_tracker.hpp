@@ -5,6 +5,8 @@
 // - a hand tracked: the ROI comes from the previous frame's landmarks and only the landmark
 //   model runs; when its presence score drops below min_tracking, tracking is lost and the
 //   next frame runs palm detection again.
+// - with split_detection, a frame that finds a palm stops there: its ROI is tracked from the
+//   next frame on.
 //
 // configure() loads both models and allocates everything; process() allocates nothing.
 
@@ -42,6 +44,12 @@ struct HandTrackerOptions {
   // The palm detector's model; unset: the landmark model's variant. The lite detector with the
   // full landmark model shortens the frames that run detection (docs/hand-tracking.md).
   std::optional<ModelVariant> detector;
+  // True: no frame runs both models. A frame that finds a palm returns without landmarks and
+  // the next frame runs the landmark model in that palm's ROI, as a tracked frame does in the
+  // previous frame's ROI. It bounds every frame by the slower model alone (under contention the
+  // detection frame is what overruns the camera's period) at the cost of one frame's delay when
+  // the hand is found again (docs/hand-tracking.md, "Detection frames").
+  bool split_detection = false;
 };
 
 struct HandResult {

@@ -65,6 +65,13 @@ TEST(HandConfig, CamerasWithTheirModesAndTheLiteModel) {
   CHECK(c.hand_model == app::HandModel::lite);
   CHECK_EQUAL(2, c.hand_threads);
   CHECK(parsed("hand: {precision: int8}\n").hand_precision == hand::Precision::kInt8);
+  // The run's defaults bound detection frames: the lite detector, split from the landmarks.
+  CHECK(c.hand_detector == app::HandModel::lite);
+  CHECK(c.hand_split_detection);
+  const app::RunConfig stock = parsed("hand: {detector: full, split_detection: false}\n");
+  CHECK(stock.hand_detector == app::HandModel::full);
+  CHECK(stock.hand_model == app::HandModel::full);
+  CHECK_FALSE(stock.hand_split_detection);
   const app::HandInputSettings* r = app::hand_input_of(c, 1);
   const app::HandInputSettings* l = app::hand_input_of(c, 0);
   CHECK(r != nullptr && l != nullptr);
@@ -120,6 +127,11 @@ TEST(HandConfig, ErrorsNameTheKeyTheLineAndTheAcceptedValues) {
   m = hand_error("hand:\n  precision: fp8\n");
   STRCMP_CONTAINS("key 'hand.precision'", m.c_str());
   STRCMP_CONTAINS("fp32, fp16, int8", m.c_str());
+  m = hand_error("hand:\n  detector: tiny\n");
+  STRCMP_CONTAINS("key 'hand.detector'", m.c_str());
+  STRCMP_CONTAINS("full, lite", m.c_str());
+  m = hand_error("hand:\n  split_detection: sometimes\n");
+  STRCMP_CONTAINS("key 'hand.split_detection'", m.c_str());
   m = hand_error("hand:\n  threads: 0\n");
   STRCMP_CONTAINS("key 'hand.threads': must be in [1, 16]", m.c_str());
   m = hand_error("hand:\n  right: {dev: /dev/video0}\n");

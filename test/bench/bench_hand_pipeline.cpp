@@ -12,7 +12,9 @@
 //                       priority (goal <= 16)
 //   detection_frame_lite_detector_ms, detection_frame_lite_detector_loaded_ms  the same with
 //                       the lite palm detector and the full landmark model
-//                       (HandTrackerOptions::detector), "baseline" the full detector's figure
+//                       (HandTrackerOptions::detector), "baseline" the stock figure
+//   detection_frame_split_ms, detection_frame_split_loaded_ms  the lite detector with
+//                       split_detection: the frame that finds the palm runs no landmark model
 //   video_fps           frames per second of tracker time over the whole video (decoding by
 //                       ffmpeg excluded; it runs in another process)
 //   tracking_frame_2t_ms, tracking_frame_lite_ms for information (first 120 frames).
@@ -82,11 +84,9 @@ struct Run {
 // tracked frame's ROI is warped into it again, untimed, and its invoke() alone is timed.
 bool play(const std::string& video_path, ace::hand::ModelVariant variant, int threads,
           int max_frames, int force_every, Run& run, ace::hand::Interpreter* floor = nullptr,
-          std::optional<ace::hand::ModelVariant> detector = std::nullopt) {
+          ace::hand::HandTrackerOptions options = {}) {
   ace::hand::HandTracker tracker;
-  ace::hand::HandTrackerOptions options;
   options.threads = threads;
-  options.detector = detector;
   const ace::Status s = tracker.configure(env_or("ACE_MODEL_DIR", "build/models"), variant,
                                           ace::hand::HandSide::kRight, options);
   if (!s) {
@@ -286,37 +286,53 @@ int main(int argc, char** argv) {
                    "ratio");
   ace::bench::emit("hand_pipeline", "detection_frame_ms", ace::bench::median(forced.detection_ms),
                    "ms");
-  {
-    Run forced_lite;
-    if (play(video, ModelVariant::kFull, 1, max_frames, 10, forced_lite, nullptr,
-             ModelVariant::kLite) &&
-        !forced_lite.detection_ms.empty()) {
+  // The options that shorten detection frames, idle and then loaded, each against the stock
+  // pipeline's figure of the same phase.
+  struct Shortened {
+    const char* name;
+    ace::hand::HandTrackerOptions options;
+  };
+  ace::hand::HandTrackerOptions lite_detector;
+  lite_detector.detector = ModelVariant::kLite;
+  ace::hand::HandTrackerOptions split = lite_detector;
+  split.split_detection = true;
+  const Shortened shortened[] = {{"lite_detector", lite_detector}, {"split", split}};
+  for (const Shortened& option : shortened) {
+    Run forced_option;
+    if (play(video, ModelVariant::kFull, 1, max_frames, 10, forced_option, nullptr,
+             option.options) &&
+        !forced_option.detection_ms.empty()) {
       const double full_ms = ace::bench::median(forced.detection_ms);
-      const double lite_ms = ace::bench::median(forced_lite.detection_ms);
-      ace::bench::emit("hand_pipeline", "detection_frame_lite_detector_ms", lite_ms, "ms", full_ms,
-                       full_ms / lite_ms);
-      std::printf("(info) lite detector, full landmarks: hand in %d of %d frames (full: %d)\n",
-                  forced_lite.with_hand, forced_lite.frames, forced.with_hand);
+      const double ms = ace::bench::median(forced_option.detection_ms);
+      ace::bench::emit("hand_pipeline", std::string("detection_frame_") + option.name + "_ms", ms,
+                       "ms", full_ms, full_ms / ms);
+      std::printf("(info) %s: hand in %d of %d frames (stock: %d)\n", option.name,
+                  forced_option.with_hand, forced_option.frames, forced.with_hand);
     }
   }
   {
     const std::vector<pid_t> hogs =
         ace::bench::start_hogs(static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN)));
-    // The full detector, then the lite detector with the full landmark model, under the same
-    // load, one after the other.
-    Run loaded, loaded_lite;
+    // The stock pipeline, then each option, under the same load one after the other.
     const int frames = std::min(max_frames, 300);
+    Run loaded;
     const bool ok = play(video, ModelVariant::kFull, 1, frames, 10, loaded);
-    const bool ok_lite = play(video, ModelVariant::kFull, 1, frames, 10, loaded_lite, nullptr,
-                              ModelVariant::kLite);
+    Run loaded_option[std::size(shortened)];
+    bool ok_option[std::size(shortened)] = {};
+    for (std::size_t i = 0; i < std::size(shortened); ++i) {
+      ok_option[i] = play(video, ModelVariant::kFull, 1, frames, 10, loaded_option[i], nullptr,
+                          shortened[i].options);
+    }
     ace::bench::stop_hogs(hogs);
     if (!ok || loaded.detection_ms.empty()) return 1;
     const double full_ms = ace::bench::median(loaded.detection_ms);
     ace::bench::emit("hand_pipeline", "detection_frame_loaded_ms", full_ms, "ms");
-    if (ok_lite && !loaded_lite.detection_ms.empty()) {
-      const double lite_ms = ace::bench::median(loaded_lite.detection_ms);
-      ace::bench::emit("hand_pipeline", "detection_frame_lite_detector_loaded_ms", lite_ms, "ms",
-                       full_ms, full_ms / lite_ms);
+    for (std::size_t i = 0; i < std::size(shortened); ++i) {
+      if (!ok_option[i] || loaded_option[i].detection_ms.empty()) continue;
+      const double ms = ace::bench::median(loaded_option[i].detection_ms);
+      ace::bench::emit("hand_pipeline",
+                       std::string("detection_frame_") + shortened[i].name + "_loaded_ms", ms, "ms",
+                       full_ms, full_ms / ms);
     }
   }
   ace::bench::emit("hand_pipeline", "video_fps", 1000.0 * plain.frames / plain.total_ms, "fps");

@@ -202,6 +202,23 @@ TEST(CmdHand, TheAnnotatorDrawsLandmarksBonesAndTheRoi) {
   CHECK_EQUAL(0, px(100, 140)[0] + px(100, 140)[1] + px(100, 140)[2]);
 }
 
+// ace run's detection options, tried from ace hand: the lite palm model, split from the
+// landmark model, still tracks the hand (from the second frame: the first one finds the palm).
+TEST(CmdHand, TheLiteDetectorSplitFromTheLandmarksTracksTheVideo) {
+  const std::string video = video_for("TheLiteDetectorSplitFromTheLandmarksTracksTheVideo");
+  if (video.empty()) return;
+  const std::string csv = dir + "/split.csv";
+  HandRun run = run_hand({"--source", video, "--frames", "6", "--models", model_dir(), "--detector",
+                          "lite", "--split-detection", "--out", csv});
+  CHECK_EQUAL_TEXT(0, run.exit_code, run.output.c_str());
+  CHECK_TRUE_TEXT(run.has("detector lite (split frames)"), run.output.c_str());
+  CHECK_TRUE_TEXT(run.has("hand present           5 (83.3%)"), run.output.c_str());
+  run =
+      run_hand({"--source", video, "--frames", "1", "--models", model_dir(), "--detector", "tiny"});
+  CHECK_EQUAL(2, run.exit_code);
+  CHECK_TRUE_TEXT(run.has("--detector: full or lite"), run.output.c_str());
+}
+
 TEST(CmdHand, BadSourcesAndOptionsAreClearErrors) {
   HandRun run = run_hand({"--source", "/dev/video63"});
   CHECK_EQUAL(2, run.exit_code);

@@ -88,55 +88,98 @@ TEST(LandmarkAccuracy, MatchesMediapipeOnEveryFrameOfTheReferenceVideo) {
   CHECK_TEXT(acc.presence_agreement() >= 0.98, summary.c_str());
 }
 
+namespace {
+
+struct Played {
+  LandmarkAccuracy acc;
+  int detect_and_landmarks = 0;  // frames that ran palm detection and reported a hand
+  std::string summary() const {
+    return std::to_string(acc.mean_px()) + " px, " + std::to_string(acc.mean_world_mm()) +
+           " mm, presence " + std::to_string(acc.presence_agreement());
+  }
+};
+
+// The first `frames` frames of the reference video through a full-landmark tracker with
+// `options`; force_every > 0 forgets the hand on every such frame so that detection runs.
+Played play(const std::string& video_path, const std::vector<ReferenceFrame>& reference,
+            std::size_t frames, const HandTrackerOptions& options, std::size_t force_every) {
+  Played played;
+  HandTracker tracker;
+  const ace::Status s = tracker.configure(ace::hand::test::model_dir(), ModelVariant::kFull,
+                                          HandSide::kRight, options);
+  CHECK_TEXT(s.is_ok(), s.message().c_str());
+  VideoFrames video;
+  CHECK(video.open(video_path).is_ok());
+  HandResult result;
+  for (std::size_t f = 0; f < frames; ++f) {
+    if (force_every > 0 && f % force_every == 0) tracker.reset();
+    CHECK(video.next());
+    CHECK(tracker.process(video.frame(), reference[f].frame, result));
+    played.acc.add(result, reference[f], video.frame().width, video.frame().height);
+    if (result.ran_detection && result.hand_present) ++played.detect_and_landmarks;
+  }
+  return played;
+}
+
+std::size_t frames_to_play(std::size_t all) {
+  return ace::test_support::under_emulator() ? kAccuracyEmulatedFrames : all;
+}
+
+}  // namespace
+
 // The lite palm detector with the full landmark model (HandTrackerOptions::detector), the
 // option that shortens detection frames: detection forced on every 10th frame, so that a tenth
 // of the ROIs come from the detector, against the same goals; the full detector under the same
-// forcing is printed beside it.
+// forcing is printed beside it (on the host only: a frame takes about a second under qemu).
 TEST(LandmarkAccuracy, TheLiteDetectorWithFullLandmarksMeetsTheGoals) {
-  const char* test = "TheLiteDetectorWithFullLandmarksMeetsTheGoals";
-  if (!ace::hand::test::inference_available(test)) return;
-  if (ace::hand::test::model_path("palm_detection_lite.tflite").empty()) {
-    skip_because(test, "models absent: run scripts/fetch-models");
-    return;
-  }
-  std::string why;
-  const std::string video_path = ace::hand::test::reference_video(why);
-  if (video_path.empty()) {
-    skip_because(test, why);
-    return;
-  }
+  const std::string video_path = ace::hand::test::tracker_video_or_skip(
+      "TheLiteDetectorWithFullLandmarksMeetsTheGoals", "palm_detection_lite.tflite");
+  if (video_path.empty()) return;
   std::vector<ReferenceFrame> reference;
   const ace::Status rs = load_reference_landmarks(kFixture, reference);
   CHECK_TEXT(rs.is_ok(), rs.message().c_str());
-  const char* dir = std::getenv("ACE_MODEL_DIR");
-  const std::string models = dir != nullptr && *dir != '\0' ? dir : "build/models";
-  const std::size_t frames =
-      ace::test_support::under_emulator() ? kAccuracyEmulatedFrames : reference.size();
-  std::string summary;
-  LandmarkAccuracy with_lite;
-  for (const ModelVariant detector : {ModelVariant::kFull, ModelVariant::kLite}) {
-    HandTrackerOptions options;
-    options.detector = detector;
-    HandTracker tracker;
-    const ace::Status s = tracker.configure(models, ModelVariant::kFull, HandSide::kRight, options);
-    CHECK_TEXT(s.is_ok(), s.message().c_str());
-    VideoFrames video;
-    CHECK(video.open(video_path).is_ok());
-    LandmarkAccuracy acc;
-    HandResult result;
-    for (std::size_t f = 0; f < frames; ++f) {
-      if (f % 10 == 0) tracker.reset();
-      CHECK(video.next());
-      CHECK(tracker.process(video.frame(), reference[f].frame, result));
-      acc.add(result, reference[f], video.frame().width, video.frame().height);
-    }
-    summary += std::string(detector == ModelVariant::kLite ? "lite" : "full") + " detector: " +
-               std::to_string(acc.mean_px()) + " px, " + std::to_string(acc.mean_world_mm()) +
-               " mm, presence " + std::to_string(acc.presence_agreement()) + "; ";
-    if (detector == ModelVariant::kLite) with_lite = acc;
+  const std::size_t frames = frames_to_play(reference.size());
+  HandTrackerOptions options;
+  options.detector = ModelVariant::kLite;
+  const Played lite = play(video_path, reference, frames, options, 10);
+  std::string summary = "lite detector: " + lite.summary();
+  if (!ace::test_support::under_emulator()) {
+    options.detector = ModelVariant::kFull;
+    summary += "; full detector: " + play(video_path, reference, frames, options, 10).summary();
   }
   UT_PRINT(summary.c_str());
-  CHECK_TEXT(with_lite.mean_px() <= 2.0, summary.c_str());
-  CHECK_TEXT(with_lite.mean_world_mm() <= 5.0, summary.c_str());
-  CHECK_TEXT(with_lite.presence_agreement() >= 0.98, summary.c_str());
+  CHECK_TEXT(lite.acc.mean_px() <= 2.0, summary.c_str());
+  CHECK_TEXT(lite.acc.mean_world_mm() <= 5.0, summary.c_str());
+  CHECK_TEXT(lite.acc.presence_agreement() >= 0.98, summary.c_str());
+}
+
+// split_detection with the lite detector: no frame runs both models, and the landmarks of the
+// frame after a detection, computed in the palm's ROI of the frame before, meet the same goals.
+// Played straight through (detection only where tracking is lost) it meets all three goals; with
+// detection forced on every 10th frame each of those frames reports no hand by design, so only
+// the landmark goals apply there (host only, like the full detector's comparison above).
+TEST(LandmarkAccuracy, SplitDetectionFramesMeetTheGoals) {
+  const std::string video_path = ace::hand::test::tracker_video_or_skip(
+      "SplitDetectionFramesMeetTheGoals", "palm_detection_lite.tflite");
+  if (video_path.empty()) return;
+  std::vector<ReferenceFrame> reference;
+  const ace::Status rs = load_reference_landmarks(kFixture, reference);
+  CHECK_TEXT(rs.is_ok(), rs.message().c_str());
+  HandTrackerOptions options;
+  options.detector = ModelVariant::kLite;
+  options.split_detection = true;
+  const Played straight = play(video_path, reference, frames_to_play(reference.size()), options, 0);
+  std::string summary = "straight through: " + straight.summary();
+  LONGS_EQUAL(0, straight.detect_and_landmarks);
+  CHECK_TEXT(straight.acc.mean_px() <= 2.0, summary.c_str());
+  CHECK_TEXT(straight.acc.mean_world_mm() <= 5.0, summary.c_str());
+  CHECK_TEXT(straight.acc.presence_agreement() >= 0.98, summary.c_str());
+  if (!ace::test_support::under_emulator()) {
+    const Played forced = play(video_path, reference, reference.size(), options, 10);
+    summary += "; detection every 10th frame: " + forced.summary();
+    LONGS_EQUAL(0, forced.detect_and_landmarks);
+    CHECK_TEXT(forced.acc.mean_px() <= 2.0, summary.c_str());
+    CHECK_TEXT(forced.acc.mean_world_mm() <= 5.0, summary.c_str());
+  }
+  UT_PRINT(summary.c_str());
 }
