@@ -8,7 +8,8 @@
 //   no_record the loaded run without the recorder;
 //   loaded_flat the loaded run without the priority plan (loops.thread_plan: flat),
 // and reads each run's latency telemetry and summary. Metrics: idle_p99_us, loaded_p99_us,
-// p99_ratio (loaded over idle, goal <= 2), loaded_rate_hz, overruns_per_s (goal <= 1), and
+// p99_ratio (loaded over idle, goal <= 2), loaded_rate_hz, overruns_per_s (goal <= 1; beside it
+// idle_overruns_per_s, the same count with nothing else running), and
 // max_loop_stall_us with recording against the same load without (ratio, goal <= 1.2); the
 // loaded runs with and without recording alternate three times (medians).
 // p99_ratio's baseline is the idle p99 but at least 10 us (1 % of the period): see main().
@@ -117,6 +118,9 @@ int main() {
   emit("contention", "overruns_per_s", loaded.overruns / loaded.seconds, "1/s",
        loaded_flat.overruns / loaded_flat.seconds,
        loaded_flat.overruns > 0 ? loaded.overruns / loaded_flat.overruns : 0.0);
+  // The machine's own floor: overruns with nothing else running (on a VM, a halted vCPU's
+  // wake-up or a host preemption; none of the load's doing).
+  emit("contention", "idle_overruns_per_s", idle.overruns / idle.seconds, "1/s");
   emit("contention", "flat_loaded_p99_us", loaded_flat.p99_us, "us");
   emit("contention", "flat_loaded_p999_us", loaded_flat.p999_us, "us");
   emit("contention", "flat_loaded_rate_hz", loaded_flat.cycles / loaded_flat.seconds, "Hz");
