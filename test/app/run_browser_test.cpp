@@ -74,7 +74,7 @@ TEST(ConsolePage, InHeadlessChromiumAgainstTheSimulatedRig) {
   }
   // The page under test is the same in every variant, and the release variant runs it: a
   // sanitized `ace` beside Chromium drawing WebGL on the CPU (SwiftShader) and CI compiling the
-  // next variant missed the page's deadlines (state updates, the 120 s watchdog).
+  // next variant missed the page's deadlines (state updates, the watchdog).
   if (const char* san = std::getenv("ACE_SANITIZER"); san != nullptr && *san != '\0') {
     ace::test_support::report_skip(std::string("the browser test runs in the release variant (") +
                                    san + " build: too slow beside Chromium's CPU WebGL)");

@@ -27,9 +27,9 @@ function fail(message) {
 let finished = false;
 let step = 'start';
 const watchdog = setTimeout(() => {
-  console.error(`browser test: not done after 120 s, hung at: ${step}`);
+  console.error(`browser test: not done after 180 s, hung at: ${step}`);
   process.exit(1);
-}, 120000);
+}, 180000);
 process.on('exit', (code) => {
   if (!finished && code === 0) {
     console.error('browser test: ended before it finished (a step never completed)');
@@ -67,7 +67,9 @@ async function cameraCheck(browser) {
   if (!existsSync(video) || !existsSync('build/models/hand_landmark_full.tflite')) {
     return 'camera view not checked (no reference video or hand models)';
   }
-  const { run, url } = await startRun(['--video', video, '--no-keys', '--quiet', '--no-gesture', '--duration', '30']);
+  // Generous bounds: on a loaded machine the first tracked frames and Chromium's first draws
+  // can take many seconds; the run is stopped as soon as the check is done.
+  const { run, url } = await startRun(['--video', video, '--no-keys', '--quiet', '--no-gesture', '--duration', '90']);
   try {
     const page = await browser.newPage();
     await page.setViewport({ width: 1100, height: 820 });
@@ -75,7 +77,7 @@ async function cameraCheck(browser) {
     await page.waitForFunction(() => {
       const c = document.querySelector('#camera-right canvas');
       return c && c.dataset.landmarks === '21' && Number(c.dataset.frame) >= 2;
-    }, { timeout: 20000 }).catch(() => fail('the right camera never showed a frame with 21 landmarks'));
+    }, { timeout: 60000 }).catch(() => fail('the right camera never showed a frame with 21 landmarks in 60 s'));
     const { lit, red, blue } = await page.$eval('#camera-right canvas', (c) => {
       const ctx = c.getContext('2d');
       const d = ctx.getImageData(0, 0, c.width, c.height).data;

@@ -7,6 +7,7 @@
 // kAccuracyEmulatedFrames frames run, against the same goals: a full-model frame takes about a
 // second there; Arm64Agreement compares the ARM64 output with the host's landmark by landmark.
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -121,8 +122,20 @@ Played play(const std::string& video_path, const std::vector<ReferenceFrame>& re
   return played;
 }
 
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+
+// The options' tests measure accuracy, which a sanitizer build does not change: there, as under
+// qemu, they run the first frames (the stock test above keeps the whole video everywhere).
+bool short_run() {
+  return ace::test_support::under_emulator() || kSanitized;
+}
+
 std::size_t frames_to_play(std::size_t all) {
-  return ace::test_support::under_emulator() ? kAccuracyEmulatedFrames : all;
+  return short_run() ? kAccuracyEmulatedFrames : all;
 }
 
 }  // namespace
@@ -130,7 +143,7 @@ std::size_t frames_to_play(std::size_t all) {
 // The lite palm detector with the full landmark model (HandTrackerOptions::detector), the
 // option that shortens detection frames: detection forced on every 10th frame, so that a tenth
 // of the ROIs come from the detector, against the same goals; the full detector under the same
-// forcing is printed beside it (on the host only: a frame takes about a second under qemu).
+// forcing is printed beside it (not in short runs: qemu, sanitizers).
 TEST(LandmarkAccuracy, TheLiteDetectorWithFullLandmarksMeetsTheGoals) {
   const std::string video_path = ace::hand::test::tracker_video_or_skip(
       "TheLiteDetectorWithFullLandmarksMeetsTheGoals", "palm_detection_lite.tflite");
@@ -143,7 +156,7 @@ TEST(LandmarkAccuracy, TheLiteDetectorWithFullLandmarksMeetsTheGoals) {
   options.detector = ModelVariant::kLite;
   const Played lite = play(video_path, reference, frames, options, 10);
   std::string summary = "lite detector: " + lite.summary();
-  if (!ace::test_support::under_emulator()) {
+  if (!short_run()) {
     options.detector = ModelVariant::kFull;
     summary += "; full detector: " + play(video_path, reference, frames, options, 10).summary();
   }
@@ -168,13 +181,16 @@ TEST(LandmarkAccuracy, SplitDetectionFramesMeetTheGoals) {
   HandTrackerOptions options;
   options.detector = ModelVariant::kLite;
   options.split_detection = true;
-  const Played straight = play(video_path, reference, frames_to_play(reference.size()), options, 0);
+  const std::size_t frames = frames_to_play(reference.size());
+  const Played straight = play(video_path, reference, frames, options, 0);
   std::string summary = "straight through: " + straight.summary();
   LONGS_EQUAL(0, straight.detect_and_landmarks);
   CHECK_TEXT(straight.acc.mean_px() <= 2.0, summary.c_str());
   CHECK_TEXT(straight.acc.mean_world_mm() <= 5.0, summary.c_str());
-  CHECK_TEXT(straight.acc.presence_agreement() >= 0.98, summary.c_str());
-  if (!ace::test_support::under_emulator()) {
+  // The first frame only finds the palm: in a short run that one frame is 5 % of them.
+  const double presence_goal = std::min(0.98, (frames - 1.0) / frames);
+  CHECK_TEXT(straight.acc.presence_agreement() >= presence_goal, summary.c_str());
+  if (!short_run()) {
     const Played forced = play(video_path, reference, reference.size(), options, 10);
     summary += "; detection every 10th frame: " + forced.summary();
     LONGS_EQUAL(0, forced.detect_and_landmarks);
