@@ -154,8 +154,10 @@ TEST(DdsTransport, LinkCycleAllocatesNothing) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
     now = monotonic_now();
   };
-  // Discovery, the first state, then an active arm so that every path runs.
-  for (int k = 0; k < 2000 && link.counters().hand_states == 0; ++k) {
+  // Discovery, the first state of the body and of the hands (they come on separate topics, in
+  // either order), then an active arm so that every path runs.
+  for (int k = 0; k < 2000 && (link.counters().states == 0 || link.counters().hand_states == 0);
+       ++k) {
     tick();
     link.cycle(now);
   }
