@@ -16,6 +16,11 @@ const ace = process.argv[2] ?? 'build/bin/ace';
 const shots = process.argv[3] ?? 'build';
 const CHROMIUM = '/usr/bin/chromium';
 
+// How long the page may take to show what the run already reports. The page is fast on an idle
+// machine (tens of milliseconds); the bound is for a busy one, where Chromium draws WebGL on the
+// CPU beside the run and CI compiles the next variant: a 10 s bound failed there once.
+const kPageWaitMs = 30000;
+
 function fail(message) {
   console.error(`browser test: ${message}`);
   process.exitCode = 1;
@@ -27,9 +32,9 @@ function fail(message) {
 let finished = false;
 let step = 'start';
 const watchdog = setTimeout(() => {
-  console.error(`browser test: not done after 180 s, hung at: ${step}`);
+  console.error(`browser test: not done after 300 s, hung at: ${step}`);
   process.exit(1);
-}, 180000);
+}, 300000);
 process.on('exit', (code) => {
   if (!finished && code === 0) {
     console.error('browser test: ended before it finished (a step never completed)');
@@ -118,7 +123,7 @@ async function main() {
   }
   const dir = mkdtempSync(join(tmpdir(), 'ace-console-'));
   const run = spawn(ace, ['run', '--web', '127.0.0.1:0', '--record', join(dir, 'eps'),
-    '--record-wait', '--no-keys', '--quiet', '--no-gesture', '--duration', '60'],
+    '--record-wait', '--no-keys', '--quiet', '--no-gesture', '--duration', '180'],
   { stdio: ['ignore', 'pipe', 'pipe'] });
   let output = '';
   run.stdout.on('data', (d) => { output += d; });
@@ -148,7 +153,7 @@ async function main() {
     page.on('pageerror', (e) => errors.push(String(e)));
     await page.goto(url, { waitUntil: 'load' });
     // The first WebGL frames compile their shaders on the CPU (SwiftShader): seconds on a busy machine.
-    await page.waitForFunction(() => Number(document.body.dataset.updates ?? 0) >= 3, { timeout: 30000 });
+    await page.waitForFunction(() => Number(document.body.dataset.updates ?? 0) >= 3, { timeout: kPageWaitMs });
     const text = (id) => page.$eval(`#${id}`, (e) => e.textContent);
     const api = async () => (await fetch(`${url}api/state`)).json();
 
@@ -168,7 +173,7 @@ async function main() {
     step = 'the plots';
     // The plots: a line per latency channel the run reports and the control loop's rate, drawn.
     await page.waitForFunction(() => Number(document.getElementById('latency-plot').dataset.series) >= 2 &&
-      Number(document.getElementById('loop-plot').dataset.series) >= 1, { timeout: 10000 });
+      Number(document.getElementById('loop-plot').dataset.series) >= 1, { timeout: kPageWaitMs });
     const legendText = await text('latency-legend');
     if (!legendText.includes('encoder → command')) fail(`no encoder → command plot: ${legendText}`);
     state = await api();
@@ -204,7 +209,7 @@ async function main() {
     step = 'the 3D view';
     // The 3D view: drawn by WebGL (pixels other than the background, some in the left arm's
     // colour), one entry per robot arm the run reports.
-    await page.waitForFunction(() => Number(document.body.dataset.sceneFrames ?? 0) >= 3, { timeout: 10000 })
+    await page.waitForFunction(() => Number(document.body.dataset.sceneFrames ?? 0) >= 3, { timeout: kPageWaitMs })
       .catch(() => text('scene-note').then((n) => fail(`no 3D view: ${n}`)));
     const drawn = await page.$eval('#scene-view canvas', (c) => {
       const copy = document.createElement('canvas');
@@ -240,11 +245,11 @@ async function main() {
     await page.type('#task', 'stack cups');
     await page.click('#task-form button');
     await page.click('button[data-action="start_episode"]');
-    await page.waitForFunction(() => document.getElementById('rec-state').textContent === 'recording', { timeout: 10000 });
+    await page.waitForFunction(() => document.getElementById('rec-state').textContent === 'recording', { timeout: kPageWaitMs });
     await new Promise((r) => setTimeout(r, 700));
     await page.click('button[data-action="mark_success"]');
     await page.click('button[data-action="stop_episode"]');
-    await page.waitForFunction(() => document.getElementById('rec-recorded').textContent === '1', { timeout: 10000 });
+    await page.waitForFunction(() => document.getElementById('rec-recorded').textContent === '1', { timeout: kPageWaitMs });
     const episode = await text('rec-episode');
     if (!existsSync(join(dir, 'eps', episode))) fail(`${episode} is not on disk`);
     if ((await text('rec-outcome')) !== 'success') fail('outcome not shown');
@@ -259,9 +264,9 @@ async function main() {
       if (s.robots.every((r) => r.stopped && r.estop_latched)) { stoppedMs = Date.now() - t0; break; }
     }
     if (stoppedMs < 0) fail('the robot did not stop after the e-stop click');
-    await page.waitForFunction(() => document.body.dataset.lastControlMs !== undefined, { timeout: 5000 });
+    await page.waitForFunction(() => document.body.dataset.lastControlMs !== undefined, { timeout: kPageWaitMs });
     const clickMs = await page.evaluate(() => document.body.dataset.lastControlMs);
-    await page.waitForFunction(() => document.getElementById('estop-state').textContent === 'STOPPED', { timeout: 5000 });
+    await page.waitForFunction(() => document.getElementById('estop-state').textContent === 'STOPPED', { timeout: kPageWaitMs });
     const sent = (await api()).robots[0].commands_sent;
     await new Promise((r) => setTimeout(r, 300));
     if ((await api()).robots[0].commands_sent !== sent) fail('commands still sent after the e-stop');
@@ -278,7 +283,7 @@ async function main() {
     }
     // The e-stop fault, counted once, names both arms it stopped.
     await page.waitForFunction(() => [...document.querySelectorAll('#faults tbody tr')]
-      .some((r) => r.cells[0].textContent === 'estop'), { timeout: 5000 });
+      .some((r) => r.cells[0].textContent === 'estop'), { timeout: kPageWaitMs });
     const estopRow = await page.$$eval('#faults tbody tr', (rows) => rows
       .map((r) => [...r.cells].map((c) => c.textContent)).find((c) => c[0] === 'estop'));
     if (estopRow[2] !== '1' || !estopRow[3].includes('robot left: stopped') ||
@@ -289,6 +294,10 @@ async function main() {
     if (external.length) fail(`the page fetched from elsewhere: ${external.join(' ')}`);
     if (errors.length) fail(`page errors: ${errors.join('; ')}`);
     step = 'the camera view';
+    // The page and the run it watched are done: left running, the page's CPU-drawn 3D view and
+    // the run held the camera run's first tracked frames back by minutes on two cores.
+    await page.close();
+    await stopRun(run);
     const camera = await cameraCheck(browser);
     console.log(`browser test: ok, episode ${episode} on disk, e-stop click -> latched in the ` +
       `backend (the server's reply) ${clickMs} ms, robot stopped as seen by a state poll within ` +
@@ -302,6 +311,6 @@ async function main() {
 }
 
 main().finally(() => clearTimeout(watchdog)).catch((e) => {
-  if (!process.exitCode) console.error(`browser test: ${e.message}`);
+  if (!process.exitCode) console.error(`browser test: ${e.message} (at: ${step})`);
   process.exitCode = 1;
 });
