@@ -12,6 +12,7 @@
 #include "test/app/run_child.hpp"
 #include "test/common/emulated.hpp"
 #include "test/common/rgb_checks.hpp"
+#include "test/common/sanitizer.hpp"
 #include "test/recorder/temp_dir.hpp"
 
 #ifdef ACE_HAVE_MUJOCO
@@ -23,15 +24,6 @@
 #include <CppUTest/MemoryLeakWarningPlugin.h>
 
 using ace::app_test::RunChild;
-
-#if defined(__has_feature)
-#if __has_feature(thread_sanitizer)
-#define ACE_TEST_UNDER_TSAN 1
-#endif
-#endif
-#ifdef __SANITIZE_THREAD__
-#define ACE_TEST_UNDER_TSAN 1
-#endif
 
 namespace {
 

@@ -19,6 +19,7 @@
 #include "pipeline/hand/interpreter.hpp"
 #include "test/app/reference_video.hpp"
 #include "test/app/run_child.hpp"
+#include "test/common/sanitizer.hpp"
 
 #include <CppUTest/TestHarness.h>
 // After TestHarness.h, which it needs.
@@ -236,7 +237,7 @@ TEST(VideoHand, TheHandPrecisionReachesTheTracker) {
 
 // Left out under TSan: the whole pipeline with two-model inference then tracks too few frames in
 // the test's two seconds to judge; the stage tests above run the feeder and tracker under it.
-#ifndef __SANITIZE_THREAD__
+#ifndef ACE_TEST_UNDER_TSAN
 TEST(VideoHand, RunDrivesTheRobotHandFromTheVideo) {
   if (!video_run_possible("RunDrivesTheRobotHandFromTheVideo")) return;
   app::RunConfig c = app::default_run_config();

@@ -13,6 +13,7 @@
 
 #include "app/cli/hand_annotator.hpp"
 #include "app/cli/hand_window.hpp"
+#include "test/common/sanitizer.hpp"
 #include "test/hand/run_hand.hpp"
 #include "test/hand/test_data.hpp"
 
@@ -248,7 +249,7 @@ TEST(CmdHand, BadSourcesAndOptionsAreClearErrors) {
 }
 
 TEST(CmdHand, CtrlCStopsARunAndItStillReports) {
-#if defined(__SANITIZE_THREAD__)
+#ifdef ACE_TEST_UNDER_TSAN
   // TSan holds an asynchronous signal back until the thread enters one of its interceptors;
   // the forked command's tracking loop (allocation-free, in uninstrumented XNNPACK and FFmpeg)
   // enters none, so SIGINT is seen only at the video's end. Release and ASan run this test.

@@ -14,6 +14,7 @@
 #include "pipeline/hand/landmark_accuracy.hpp"
 #include "pipeline/hand/video_frames.hpp"
 #include "test/common/emulated.hpp"
+#include "test/common/sanitizer.hpp"
 #include "test/hand/test_data.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -122,16 +123,10 @@ Played play(const std::string& video_path, const std::vector<ReferenceFrame>& re
   return played;
 }
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-
 // The options' tests measure accuracy, which a sanitizer build does not change: there, as under
 // qemu, they run the first frames (the stock test above keeps the whole video everywhere).
 bool short_run() {
-  return ace::test_support::under_emulator() || kSanitized;
+  return ace::test_support::under_emulator() || ace::test_support::sanitized_build();
 }
 
 std::size_t frames_to_play(std::size_t all) {

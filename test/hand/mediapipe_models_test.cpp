@@ -9,26 +9,16 @@
 
 #include "firmware_like/alloc_guard.hpp"
 #include "pipeline/hand/interpreter.hpp"
+#include "test/common/sanitizer.hpp"
 #include "test/hand/reference_interpreter.hpp"
 #include "test/hand/test_data.hpp"
 
 #include <CppUTest/TestHarness.h>
 
-#if defined(__SANITIZE_THREAD__)
-#define ACE_HAND_UNDER_TSAN 1
-#elif defined(__has_feature)
-#if __has_feature(thread_sanitizer)
-#define ACE_HAND_UNDER_TSAN 1
-#endif
-#endif
-#if defined(ACE_HAND_UNDER_TSAN) || defined(__SANITIZE_ADDRESS__)
 // The reference interpreter is slow under sanitizers. There, one real model exercises the code
 // paths; numerical agreement of every model is the release build's job (and the op-zoo test
 // covers every operator type in all builds).
-constexpr bool kSanitizerBuild = true;
-#else
-constexpr bool kSanitizerBuild = false;
-#endif
+constexpr bool kSanitizerBuild = ace::test_support::sanitized_build();
 
 using ace::Status;
 using ace::hand::Interpreter;
@@ -213,7 +203,7 @@ TEST(MediapipeModels, InvokeAllocatesNothing) {
 TEST(MediapipeModels, TwoThreadsGiveTheSameOutputsWithoutAllocating) {
   if (!ace::hand::test::inference_available("TwoThreadsGiveTheSameOutputsWithoutAllocating"))
     return;
-#ifdef ACE_HAND_UNDER_TSAN
+#ifdef ACE_TEST_UNDER_TSAN
   // pthreadpool's workers synchronise inside uninstrumented XNNPACK code, invisible to TSan.
   skip_because("TwoThreadsGiveTheSameOutputsWithoutAllocating", "not meaningful under TSan");
 #else

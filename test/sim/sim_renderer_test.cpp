@@ -13,13 +13,12 @@
 #include "hal/sim/sim_renderer.hpp"
 #include "robots/kinematics/model_yaml.hpp"
 #include "test/common/rgb_checks.hpp"
+#include "test/common/sanitizer.hpp"
 #include "test/sim/sim_test_util.hpp"
 
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer)
+#ifdef ACE_TEST_UNDER_ASAN
 #include <sanitizer/lsan_interface.h>
 #define ACE_TEST_UNDER_LSAN 1
-#endif
 #endif
 
 #include <CppUTest/TestHarness.h>
@@ -119,7 +118,7 @@ TEST(MujocoWorld, AnEmptyChainIsRefused) {
 
 // Left out under TSan: EGL loads and unloads Mesa's uninstrumented driver, and TSan stops the
 // process when such a library is unloaded. The release and ASan variants run these tests.
-#ifndef __SANITIZE_THREAD__
+#ifndef ACE_TEST_UNDER_TSAN
 // Mesa's llvmpipe keeps process-wide LLVM state (pass registry, code caches) from its first
 // context on, and a few bytes per context after that: CppUTest would report those as leaks.
 // Under ASan, LeakSanitizer would report the same: llvmpipe's JIT code allocates what it keeps,
@@ -204,7 +203,7 @@ TEST(SimRenderer, BadInputIsAClearError) {
   CHECK_FALSE(s.is_ok());
   STRCMP_CONTAINS("cannot create", s.message().c_str());
 }
-#endif  // __SANITIZE_THREAD__
+#endif  // ACE_TEST_UNDER_TSAN
 
 #else  // a build without MuJoCo (the ARM64 cross build): the API says so clearly
 

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "app/run/pipeline.hpp"
+#include "test/common/sanitizer.hpp"
 #include "test/vm_v4l2/hand_models.hpp"
 #include "test/vm_v4l2/vivid_util.hpp"
 
@@ -61,13 +62,8 @@ app::RunConfig vivid_run_config(const std::string& node) {
 // Under a sanitizer a palm-detection frame in the emulated guest took 33 s (measured with ASan;
 // 1 to 2 s without): the tests then ask for one tracked frame, not two, and wait three times as
 // long for what waits on a detection in flight.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr std::uint64_t kTrackedFrames = 1;
-constexpr int kDetectionWaitMs = 150000;
-#else
-constexpr std::uint64_t kTrackedFrames = 2;
-constexpr int kDetectionWaitMs = 60000;
-#endif
+constexpr std::uint64_t kTrackedFrames = ace::test_support::sanitized_build() ? 1 : 2;
+constexpr int kDetectionWaitMs = ace::test_support::sanitized_build() ? 150000 : 60000;
 
 template <typename F>
 bool wait_until(F done, int timeout_ms) {
