@@ -31,10 +31,31 @@ function fail(message) {
 // it quietly when nothing is left to wait for.
 let finished = false;
 let step = 'start';
+// What the main run printed, for a failure's message: a hang shows whether the run still ran.
+let runOutput = '';
+function runTail() {
+  const lines = runOutput.trim().split('\n').slice(-12);
+  return lines.length && lines[0] ? `\n  the run's last output:\n    ${lines.join('\n    ')}` : '';
+}
 const watchdog = setTimeout(() => {
-  console.error(`browser test: not done after 300 s, hung at: ${step}`);
+  console.error(`browser test: not done after 300 s, hung at: ${step}${runTail()}`);
   process.exit(1);
 }, 300000);
+
+// Bounds one call to the page or the server, so that a call that never returns fails the step
+// with its own name instead of running into the watchdog (a CI run once hung at "the first
+// checks of the page" with nothing to say which call).
+async function bounded(what, promise, ms = kPageWaitMs) {
+  let timer;
+  const timeout = new Promise((_, reject) => {
+    timer = setTimeout(() => reject(new Error(`${what}: no answer in ${ms / 1000} s`)), ms);
+  });
+  try {
+    return await Promise.race([promise, timeout]);
+  } finally {
+    clearTimeout(timer);
+  }
+}
 process.on('exit', (code) => {
   if (!finished && code === 0) {
     console.error('browser test: ended before it finished (a step never completed)');
@@ -83,7 +104,7 @@ async function cameraCheck(browser) {
       const c = document.querySelector('#camera-right canvas');
       return c && c.dataset.landmarks === '21' && Number(c.dataset.frame) >= 2;
     }, { timeout: 60000 }).catch(() => fail('the right camera never showed a frame with 21 landmarks in 60 s'));
-    const { lit, red, blue } = await page.$eval('#camera-right canvas', (c) => {
+    const { lit, red, blue } = await bounded(`the page's #camera-right canvas`, page.$eval('#camera-right canvas', (c) => {
       const ctx = c.getContext('2d');
       const d = ctx.getImageData(0, 0, c.width, c.height).data;
       let n = 0;
@@ -93,12 +114,12 @@ async function cameraCheck(browser) {
       let r = 0, b = 0;
       for (let i = 0; i < palm.length; i += 4) { r += palm[i]; b += palm[i + 2]; }
       return { lit: n / (c.width * c.height), red: r, blue: b };
-    });
+    }));
     if (lit < 0.2) fail(`the camera canvas is mostly dark (${(100 * lit).toFixed(0)}% lit)`);
     // Skin at the palm the landmarks locate: more red than blue, which a JPEG with its channels
     // swapped would turn round.
     if (!(red > 1.15 * blue)) fail(`the camera's colours look swapped at the palm (red ${red}, blue ${blue})`);
-    const caption = await page.$eval('#camera-right figcaption', (e) => e.textContent);
+    const caption = await bounded(`the page's #camera-right figcaption`, page.$eval('#camera-right figcaption', (e) => e.textContent));
     if (caption !== 'right: video, hand found') fail(`camera caption: ${caption}`);
     const panel = await page.$('#cameras-panel');
     await panel.screenshot({ path: join(shots, 'console-camera.png') });
@@ -125,15 +146,14 @@ async function main() {
   const run = spawn(ace, ['run', '--web', '127.0.0.1:0', '--record', join(dir, 'eps'),
     '--record-wait', '--no-keys', '--quiet', '--no-gesture', '--duration', '180'],
   { stdio: ['ignore', 'pipe', 'pipe'] });
-  let output = '';
-  run.stdout.on('data', (d) => { output += d; });
-  run.stderr.on('data', (d) => { output += d; });
+  run.stdout.on('data', (d) => { runOutput += d; });
+  run.stderr.on('data', (d) => { runOutput += d; });
   let browser;
   try {
     const url = await new Promise((resolve, reject) => {
-      const timer = setTimeout(() => reject(new Error(`no console URL:\n${output}`)), 15000);
+      const timer = setTimeout(() => reject(new Error(`no console URL:\n${runOutput}`)), 15000);
       run.stdout.on('data', () => {
-        const m = output.match(/console on (http:\/\/\S+)/);
+        const m = runOutput.match(/console on (http:\/\/\S+)/);
         if (m) { clearTimeout(timer); resolve(m[1]); }
       });
     });
@@ -154,8 +174,8 @@ async function main() {
     await page.goto(url, { waitUntil: 'load' });
     // The first WebGL frames compile their shaders on the CPU (SwiftShader): seconds on a busy machine.
     await page.waitForFunction(() => Number(document.body.dataset.updates ?? 0) >= 3, { timeout: kPageWaitMs });
-    const text = (id) => page.$eval(`#${id}`, (e) => e.textContent);
-    const api = async () => (await fetch(`${url}api/state`)).json();
+    const text = (id) => bounded(`the page's #${id}`, page.$eval(`#${id}`, (e) => e.textContent));
+    const api = () => bounded('GET /api/state', fetch(`${url}api/state`).then((r) => r.json()));
 
     step = 'the first checks of the page';
     // What the page shows is what the run reports.
@@ -163,12 +183,12 @@ async function main() {
     if ((await text('platform')) !== state.platform) fail('platform differs');
     if ((await text('mode')) !== state.mode) fail('mode differs');
     if ((await text('rec-state')) !== state.recording.state) fail('recording state differs');
-    const shownArms = await page.$$eval('#robots tbody tr td:first-child', (t) => t.map((e) => e.textContent));
+    const shownArms = await bounded(`the page's #robots tbody tr td:first-child`, page.$$eval('#robots tbody tr td:first-child', (t) => t.map((e) => e.textContent)));
     if (shownArms.join() !== state.robots.map((r) => r.arm).join()) fail(`arms differ: ${shownArms}`);
-    const shownSent = Number(await page.$eval('#robots tbody tr td:nth-child(2)', (e) => e.textContent));
+    const shownSent = Number(await bounded(`the page's #robots tbody tr td:nth-child(2)`, page.$eval('#robots tbody tr td:nth-child(2)', (e) => e.textContent)));
     state = await api();
     if (!(shownSent > 0 && shownSent <= state.robots[0].commands_sent)) fail('commands sent differ');
-    const shownFaults = await page.$$eval('#faults tbody tr td:first-child', (t) => t.map((e) => e.textContent));
+    const shownFaults = await bounded(`the page's #faults tbody tr td:first-child`, page.$$eval('#faults tbody tr td:first-child', (t) => t.map((e) => e.textContent)));
     for (const f of shownFaults) if (!state.faults.some((g) => g.name === f)) fail(`fault ${f} not in the run`);
     step = 'the plots';
     // The plots: a line per latency channel the run reports and the control loop's rate, drawn.
@@ -179,15 +199,15 @@ async function main() {
     state = await api();
     const channels = state.latency.map((l) => l.name);
     for (const c of ['encoder_to_command', 'exo_read', 'ik']) if (!channels.includes(c)) fail(`no ${c} in the state`);
-    const plotted = await page.$eval('#latency-plot', (e) => Number(e.dataset.series));
+    const plotted = await bounded(`the page's #latency-plot`, page.$eval('#latency-plot', (e) => Number(e.dataset.series)));
     if (plotted !== channels.length) fail(`${plotted} latency lines for ${channels.length} channels`);
     for (const id of ['latency-plot', 'loop-plot']) {
-      const lit = await page.$eval(`#${id}`, (c) => {
+      const lit = await bounded(`the page's #${id}`, page.$eval(`#${id}`, (c) => {
         const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
         let n = 0;
         for (let i = 0; i < d.length; i += 4) if (d[i + 3] > 0) ++n;
         return n;
-      });
+      }));
       if (lit < 500) fail(`the ${id} canvas is blank (${lit} pixels drawn)`);
     }
     // The rate shown is of a message between the two polls; a loaded machine moves it by tens
@@ -211,7 +231,7 @@ async function main() {
     // colour), one entry per robot arm the run reports.
     await page.waitForFunction(() => Number(document.body.dataset.sceneFrames ?? 0) >= 3, { timeout: kPageWaitMs })
       .catch(() => text('scene-note').then((n) => fail(`no 3D view: ${n}`)));
-    const drawn = await page.$eval('#scene-view canvas', (c) => {
+    const drawn = await bounded(`the page's #scene-view canvas`, page.$eval('#scene-view canvas', (c) => {
       const copy = document.createElement('canvas');
       copy.width = c.width;
       copy.height = c.height;
@@ -224,17 +244,17 @@ async function main() {
         if (d[i + 2] > 200 && d[i + 1] > 150 && d[i] < 140) ++leftArm;
       }
       return { lit, leftArm, size: c.width * c.height };
-    });
+    }));
     if (drawn.lit < 2000 || drawn.leftArm < 50) fail(`the 3D view looks blank: ${JSON.stringify(drawn)}`);
     state = await api();
-    const sceneArms = await page.$$eval('#scene-joints tbody tr td:first-child', (t) => t.map((e) => e.textContent));
+    const sceneArms = await bounded(`the page's #scene-joints tbody tr td:first-child`, page.$$eval('#scene-joints tbody tr td:first-child', (t) => t.map((e) => e.textContent)));
     if (sceneArms.join() !== state.scene.arms.map((a) => a.arm).join()) fail(`3D arms differ: ${sceneArms}`);
     for (const a of state.scene.arms) {
       if (!a.measured || a.points.length !== a.joints.length + 2) fail(`arm ${a.arm}: ${a.points.length} points for ${a.joints.length} joints`);
       if (!(a.sphere.radius > 0)) fail(`arm ${a.arm} has no safety sphere`);
     }
     // The simulated rig's hands are scripted: each camera says so.
-    const captions = await page.$$eval('#cameras figcaption', (t) => t.map((e) => e.textContent));
+    const captions = await bounded(`the page's #cameras figcaption`, page.$$eval('#cameras figcaption', (t) => t.map((e) => e.textContent)));
     if (captions.length !== state.cameras.length || !captions.every((c) => c.endsWith('no camera (scripted hand)'))) {
       fail(`camera captions: ${captions.join(' | ')}`);
     }
@@ -273,7 +293,7 @@ async function main() {
     // Stopped, the arms hold still: the page's joints are the run's own.
     await new Promise((r) => setTimeout(r, 400));
     const runJoints = (await api()).scene.arms.map((a) => a.joints.map((q) => q * 180 / Math.PI));
-    const pageJoints = (await page.$$eval('#scene-joints tbody tr td:nth-child(2)', (t) => t.map((e) => e.textContent)))
+    const pageJoints = (await bounded(`the page's #scene-joints tbody tr td:nth-child(2)`, page.$$eval('#scene-joints tbody tr td:nth-child(2)', (t) => t.map((e) => e.textContent))))
       .map((s) => s.split(' ').map((v) => Number.parseFloat(v)));
     for (let a = 0; a < runJoints.length; ++a) {
       if (pageJoints[a]?.length !== runJoints[a].length ||
@@ -284,8 +304,8 @@ async function main() {
     // The e-stop fault, counted once, names both arms it stopped.
     await page.waitForFunction(() => [...document.querySelectorAll('#faults tbody tr')]
       .some((r) => r.cells[0].textContent === 'estop'), { timeout: kPageWaitMs });
-    const estopRow = await page.$$eval('#faults tbody tr', (rows) => rows
-      .map((r) => [...r.cells].map((c) => c.textContent)).find((c) => c[0] === 'estop'));
+    const estopRow = await bounded(`the page's #faults tbody tr`, page.$$eval('#faults tbody tr', (rows) => rows
+      .map((r) => [...r.cells].map((c) => c.textContent)).find((c) => c[0] === 'estop')));
     if (estopRow[2] !== '1' || !estopRow[3].includes('robot left: stopped') ||
         !estopRow[3].includes('robot right: stopped')) {
       fail(`the e-stop fault row: ${estopRow.join(' | ')}`);
@@ -311,6 +331,6 @@ async function main() {
 }
 
 main().finally(() => clearTimeout(watchdog)).catch((e) => {
-  if (!process.exitCode) console.error(`browser test: ${e.message} (at: ${step})`);
+  if (!process.exitCode) console.error(`browser test: ${e.message} (at: ${step})${runTail()}`);
   process.exitCode = 1;
 });
