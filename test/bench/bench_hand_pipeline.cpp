@@ -3,7 +3,8 @@
 //   tracking_frame_ms   median per-frame time while the hand is tracked (landmark model only)
 //   landmark_inference_ms  the raw inference floor, in the same run: median time of the landmark
 //                       model's invoke() alone (a second interpreter of the same model file) on
-//                       the same ROI inputs as the tracked frames
+//                       the same ROI inputs as the tracked frames, in a pass of its own right
+//                       after the tracking run
 //   tracking_overhead_ratio  tracking_frame_ms / landmark_inference_ms - 1: what the warp,
 //                       decoding and ROI add to the model (goal <= 0.15)
 //   detection_frame_ms  median per-frame time of a frame that runs palm detection first
@@ -15,6 +16,9 @@
 //                       (HandTrackerOptions::detector), "baseline" the stock figure
 //   detection_frame_split_ms, detection_frame_split_loaded_ms  the lite detector with
 //                       split_detection: the frame that finds the palm runs no landmark model
+//   roi_warp_ms         median time of warp_to_tensor on the tracked frames' ROIs (224 x 224),
+//                       "baseline" OpenCV's warpAffine and convertTo on the same ROIs
+//                       (test/bench/opencv_roi_warp.hpp), "ratio" = baseline / ours
 //   video_fps           frames per second of tracker time over the whole video (decoding by
 //                       ffmpeg excluded; it runs in another process)
 //   tracking_frame_2t_ms, tracking_frame_lite_ms for information (first 120 frames).
@@ -53,6 +57,7 @@
 #include "test/bench/bench_json.hpp"
 #include "test/bench/hand_int8_calibration.hpp"
 #include "test/bench/mediapipe_js_baseline.hpp"
+#include "test/bench/opencv_roi_warp.hpp"
 #include "test/common/test_data.hpp"
 
 namespace {
@@ -73,15 +78,52 @@ struct Run {
   std::vector<double> tracking_ms;
   std::vector<double> detection_ms;
   std::vector<double> inference_ms;  // the landmark model alone, on the tracked frames' ROIs
+  std::vector<double> warp_ms;       // warp_to_tensor alone on those ROIs
+  std::vector<double> peer_warp_ms;  // OpenCV's warp of the same ROIs
+  double peer_max_difference = 0;    // largest |ours - OpenCV's| over the tensors, grey levels
+  struct TrackedRoi {
+    int frame;
+    ace::hand::RotatedRect roi;
+  };
+  std::vector<TrackedRoi> tracked_rois;  // with a floor: the tracked frames' ROIs
   double total_ms = 0;
   int frames = 0;
   int with_hand = 0;
   std::string error;  // why play() returned false
 };
 
+// Warps a tracked frame's ROI into `input` with ours and, beside it, with OpenCV's (the order
+// alternating, so both see the same state of the caches); the first time, compares the two.
+bool time_warps(const ace::hand::RgbImageView& image, const ace::hand::RotatedRect& roi,
+                bool peer_first, std::span<float> input, Run& run) {
+  static ace::bench::OpenCvRoiWarp peer(ace::hand::kLandmarkInputSize);
+  static std::vector<float> peer_out(input.size());
+  constexpr auto border = ace::hand::Border::kReplicate;
+  auto time_peer = [&] {
+    if (!ace::bench::OpenCvRoiWarp::available()) return;
+    const double t0 = now_ms();
+    peer.warp(image, roi, border, peer_out);
+    run.peer_warp_ms.push_back(now_ms() - t0);
+  };
+  if (peer_first) time_peer();
+  const double t0 = now_ms();
+  if (!ace::hand::warp_to_tensor(image, roi, ace::hand::kLandmarkInputSize, border, input)) {
+    return false;
+  }
+  run.warp_ms.push_back(now_ms() - t0);
+  if (!peer_first) time_peer();
+  if (ace::bench::OpenCvRoiWarp::available() && run.warp_ms.size() == 1) {
+    for (std::size_t k = 0; k < input.size(); ++k) {
+      run.peer_max_difference =
+          std::max(run.peer_max_difference, 255.0 * std::fabs(input[k] - peer_out[k]));
+    }
+  }
+  return true;
+}
+
 // Plays the video through a tracker; every `force_every`-th frame (0: never) first forgets the
-// hand so that it runs palm detection. With `floor` (the landmark model loaded on its own), each
-// tracked frame's ROI is warped into it again, untimed, and its invoke() alone is timed.
+// hand so that it runs palm detection. With `floor` (the landmark model loaded on its own), the
+// tracked frames' ROIs are kept for measure_floor().
 bool play(const std::string& video_path, ace::hand::ModelVariant variant, int threads,
           int max_frames, int force_every, Run& run, ace::hand::Interpreter* floor = nullptr,
           ace::hand::HandTrackerOptions options = {}) {
@@ -115,18 +157,38 @@ bool play(const std::string& video_path, ace::hand::ModelVariant variant, int th
     run.total_ms += ms;
     run.frame_ms.push_back(ms);
     (result.ran_detection ? run.detection_ms : run.tracking_ms).push_back(ms);
-    if (floor != nullptr && !result.ran_detection &&
-        ace::hand::warp_to_tensor(video.frame(), result.roi, ace::hand::kLandmarkInputSize,
-                                  ace::hand::Border::kReplicate, floor->input())) {
-      const double i0 = now_ms();
-      if (floor->invoke() != ace::hand::InvokeStatus::kOk) return false;
-      run.inference_ms.push_back(now_ms() - i0);
-    }
+    if (floor != nullptr && !result.ran_detection) run.tracked_rois.push_back({index, result.roi});
     run.with_hand += result.hand_present ? 1 : 0;
     ++run.frames;
     ++index;
   } while (index < max_frames && video.next());
   return true;
+}
+
+// The raw inference floor: the video again, each tracked frame's ROI warped into `floor`
+// (timed beside OpenCV's warp) and its invoke() alone timed. A pass of its own after the
+// tracking run, not interleaved with it: a second interpreter invoked between the tracker's
+// frames evicts the tracker's weights from the caches, and slowed its model by 5 % (5.35 ->
+// 5.63 ms for two interpreters taking turns, against one invoked back to back).
+bool measure_floor(const std::string& video_path, ace::hand::Interpreter& floor, Run& run) {
+  ace::hand::VideoFrames video;
+  if (!video.open(video_path)) return false;
+  int index = 0;
+  std::size_t next = 0;
+  while (next < run.tracked_rois.size() && video.next()) {
+    if (run.tracked_rois[next].frame == index) {
+      if (!time_warps(video.frame(), run.tracked_rois[next].roi, index % 2 == 1, floor.input(),
+                      run)) {
+        return false;
+      }
+      const double i0 = now_ms();
+      if (floor.invoke() != ace::hand::InvokeStatus::kOk) return false;
+      run.inference_ms.push_back(now_ms() - i0);
+      ++next;
+    }
+    ++index;
+  }
+  return !run.inference_ms.empty();
 }
 
 // The JS peer on the first frames of the video, against the same frames of `plain` (which
@@ -264,6 +326,10 @@ int main(int argc, char** argv) {
                  plain.error.c_str());
     return 1;
   }
+  if (!measure_floor(video, floor, plain)) {
+    std::fprintf(stderr, "bench_hand_pipeline: the inference floor could not be measured\n");
+    return 1;
+  }
   Run forced;
   if (!play(video, ModelVariant::kFull, 1, max_frames, 10, forced)) return 1;
   std::printf("(info) %d frames, hand in %d; %zu forced detections, hand in %d of the %d frames\n",
@@ -286,6 +352,16 @@ int main(int argc, char** argv) {
                    "ratio");
   ace::bench::emit("hand_pipeline", "detection_frame_ms", ace::bench::median(forced.detection_ms),
                    "ms");
+  const double warp_ms = ace::bench::median(plain.warp_ms);
+  if (plain.peer_warp_ms.empty()) {
+    std::printf("(info) roi_warp_ms has no OpenCV peer in this build\n");
+    ace::bench::emit("hand_pipeline", "roi_warp_ms", warp_ms, "ms");
+  } else {
+    const double peer_ms = ace::bench::median(plain.peer_warp_ms);
+    std::printf("(info) ROI warp: ours and OpenCV's differ by at most %.3f grey levels\n",
+                plain.peer_max_difference);
+    ace::bench::emit("hand_pipeline", "roi_warp_ms", warp_ms, "ms", peer_ms, peer_ms / warp_ms);
+  }
   // The options that shorten detection frames, idle and then loaded, each against the stock
   // pipeline's figure of the same phase.
   struct Shortened {

@@ -2,8 +2,12 @@
 // every sampled value says exactly where it was read; bilinear sampling of a linear image is
 // exact, which makes the expected values hand-computable.
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+#include <random>
+#include <string>
 #include <vector>
 
 #include "firmware_like/alloc_guard.hpp"
@@ -38,9 +42,65 @@ double at(const std::vector<float>& t, int size, int i, int j, int c) {
   return 255.0 * t[static_cast<std::size_t>((j * size + i) * 3 + c)];
 }
 
+// Bilinear sampling written from the header's convention alone, in double precision and with
+// the border handled per neighbour: the independent expectation for arbitrary rectangles.
+double reference_sample(const std::vector<std::uint8_t>& rgb, int w, int h, const RotatedRect& r,
+                        int size, int i, int j, int c, Border border) {
+  const double u = ((i + 0.5) / size - 0.5) * r.width;
+  const double v = ((j + 0.5) / size - 0.5) * r.height;
+  const double cs = std::cos(static_cast<double>(r.rotation));
+  const double sn = std::sin(static_cast<double>(r.rotation));
+  const double x = r.cx + cs * u - sn * v - 0.5;
+  const double y = r.cy + sn * u + cs * v - 0.5;
+  const double x0 = std::floor(x), y0 = std::floor(y);
+  const double ax = x - x0, ay = y - y0;
+  auto pixel = [&](int px, int py) -> double {
+    if (px < 0 || py < 0 || px >= w || py >= h) {
+      if (border == Border::kZero) return 0.0;
+      px = std::clamp(px, 0, w - 1);
+      py = std::clamp(py, 0, h - 1);
+    }
+    return rgb[static_cast<std::size_t>((py * w + px) * 3 + c)];
+  };
+  const int ix = static_cast<int>(x0), iy = static_cast<int>(y0);
+  return (1 - ax) * (1 - ay) * pixel(ix, iy) + ax * (1 - ay) * pixel(ix + 1, iy) +
+         (1 - ax) * ay * pixel(ix, iy + 1) + ax * ay * pixel(ix + 1, iy + 1);
+}
+
 }  // namespace
 
 TEST_GROUP(RoiWarp){};
+
+// Random noise (the worst case: every neighbour differs by up to 255) read through rotated,
+// scaled rectangles inside, across and outside the image, with both borders. The weights are
+// rounded to 1/2048 px, which moves a sample by at most 1/4096 px in each axis: at most
+// 2 * 255 / 4096 = 0.125 grey levels.
+TEST(RoiWarp, ArbitraryRectanglesMatchADoublePrecisionReference) {
+  constexpr int w = 97, h = 61;
+  std::mt19937 rng(7);
+  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(w * h * 3));
+  for (auto& b : rgb) b = static_cast<std::uint8_t>(rng() & 0xFF);
+  const RgbImageView view{rgb.data(), w, h, 3 * w};
+  std::uniform_real_distribution<float> centre(-20.0f, 120.0f), side(3.0f, 150.0f),
+      angle(-3.2f, 3.2f);
+  constexpr int size = 24;
+  std::vector<float> out(size * size * 3);
+  double worst = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const RotatedRect r{centre(rng), centre(rng) * 0.6f, side(rng), side(rng), angle(rng)};
+    const Border border = trial % 2 == 0 ? Border::kZero : Border::kReplicate;
+    CHECK(warp_to_tensor(view, r, size, border, out));
+    for (int j = 0; j < size; ++j) {
+      for (int i = 0; i < size; ++i) {
+        for (int c = 0; c < 3; ++c) {
+          const double expected = reference_sample(rgb, w, h, r, size, i, j, c, border);
+          worst = std::max(worst, std::fabs(at(out, size, i, j, c) - expected));
+        }
+      }
+    }
+  }
+  CHECK_TEXT(worst <= 0.126, ("worst difference " + std::to_string(worst)).c_str());
+}
 
 TEST(RoiWarp, UnrotatedSameScaleSamplesPixelCentres) {
   const CoordImage img;
