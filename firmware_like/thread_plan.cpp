@@ -8,6 +8,7 @@
 
 #include <cerrno>
 #include <charconv>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <mutex>
@@ -74,6 +75,42 @@ int set_normal(int policy, int nice) noexcept {
   return 0;
 }
 
+// The kernel's struct sched_attr (include/uapi/linux/sched/types.h), declared here because
+// glibc wraps neither sched_setattr nor sched_getattr.
+struct SchedAttr {
+  std::uint32_t size;
+  std::uint32_t sched_policy;
+  std::uint64_t sched_flags;
+  std::int32_t sched_nice;
+  std::uint32_t sched_priority;
+  std::uint64_t sched_runtime;
+  std::uint64_t sched_deadline;
+  std::uint64_t sched_period;
+};
+
+// Asks the fair scheduler for a slice of `us` for the calling thread, keeping its policy and
+// niceness. Writes what took effect: "slice 100 us" or why not.
+int request_slice(std::uint32_t us, char* out, std::size_t size) noexcept {
+  SchedAttr attr{};
+  if (syscall(SYS_sched_getattr, 0, &attr, sizeof attr, 0) != 0) {
+    return std::snprintf(out, size, ", slice: %s", std::strerror(errno));
+  }
+  if (attr.sched_policy != SCHED_OTHER && attr.sched_policy != SCHED_BATCH) return 0;
+  attr.size = sizeof attr;
+  attr.sched_flags = 0;
+  attr.sched_runtime = std::uint64_t{us} * 1000;
+  if (syscall(SYS_sched_setattr, 0, &attr, 0) != 0) {
+    return std::snprintf(out, size, ", slice %u us not taken: %s", us, std::strerror(errno));
+  }
+  SchedAttr now{};
+  if (syscall(SYS_sched_getattr, 0, &now, sizeof now, 0) == 0 &&
+      now.sched_runtime == attr.sched_runtime) {
+    return std::snprintf(out, size, ", slice %u us", us);
+  }
+  // Kernels before 6.12 accept the field for fair threads and ignore it.
+  return std::snprintf(out, size, ", slice %u us not supported by this kernel", us);
+}
+
 }  // namespace
 
 const char* to_string(ThreadClass c) noexcept {
@@ -104,6 +141,8 @@ ThreadPlan default_thread_plan(int cpus, int control_fifo) {
     control.policy = Policy::kBest;
     control.fifo_priority = kBestFifoPriority;
   }
+  control.slice_us = kShortSliceUs;
+  plan[ThreadClass::kDevice].slice_us = kShortSliceUs;
   plan[ThreadClass::kVision].nice = 5;
   plan[ThreadClass::kRecorder] = {Policy::kBatch, 10, 0, 0};
   plan[ThreadClass::kService].nice = 5;
@@ -231,6 +270,8 @@ Result apply_thread_class(ThreadClass c, const char* name) noexcept {
   if (err != 0 && fallback[0] == '\0') {
     n += std::snprintf(r.message + n, sizeof r.message - static_cast<std::size_t>(n), " failed: %s",
                        std::strerror(err));
+  } else if (p.slice_us > 0) {
+    n += request_slice(p.slice_us, r.message + n, sizeof r.message - static_cast<std::size_t>(n));
   }
   if (p.cpu_mask != 0) {
     cpu_set_t set;
@@ -258,6 +299,10 @@ std::string describe(const ThreadPlan& plan) {
     char line[160];
     int n = std::snprintf(line, sizeof line, "%s%s=", i ? ", " : "", to_string(c));
     n += policy_text(line + n, sizeof line - static_cast<std::size_t>(n), plan[c]);
+    if (plan[c].slice_us > 0 && plan[c].policy != Policy::kFifo) {
+      n += std::snprintf(line + n, sizeof line - static_cast<std::size_t>(n), ", slice %u us",
+                         plan[c].slice_us);
+    }
     n += std::snprintf(line + n, sizeof line - static_cast<std::size_t>(n), " (");
     n += append_cpus(line + n, sizeof line - static_cast<std::size_t>(n), plan[c].cpu_mask);
     std::snprintf(line + n, sizeof line - static_cast<std::size_t>(n), ")");

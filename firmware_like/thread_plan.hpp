@@ -4,12 +4,14 @@
 //
 //   control   the fixed-rate control loop: the highest the process may take (kBest):
 //             SCHED_FIFO at kBestFifoPriority where permitted (root, CAP_SYS_NICE or an 'rtprio'
-//             limit), else the lowest niceness RLIMIT_NICE allows down to -10, else nice 0. An
+//             limit), else the lowest niceness RLIMIT_NICE allows down to -10, else nice 0, in
+//             both normal cases with a short fair-scheduler slice (kShortSliceUs). An
 //             unprivileged process cannot raise a thread, only lower the others, and that is
 //             what decides who loses under contention. --fifo N asks a fixed FIFO priority.
 //   device    an in-process device emulator on the control loop's path (the simulated rig's
-//             servo bus, the xArm mock): nice 0 on the control class's CPUs, never lowered, and
-//             never real-time (a busy FIFO emulator starves the normal-priority peers it serves)
+//             servo bus, the xArm mock): nice 0 with the short slice on the control class's
+//             CPUs, never lowered, and never real-time (a busy FIFO emulator starves the
+//             normal-priority peers it serves)
 //   vision    camera trackers and their frame feeders: nice 5
 //   recorder  the episode writer: SCHED_BATCH, nice 10 (its ring absorbs the delay)
 //   service   gRPC, the web console, the terminal keys: nice 5 (mostly asleep; wakes promptly for
@@ -40,11 +42,20 @@ enum class Policy : std::uint8_t { kNormal, kBatch, kIdle, kFifo, kBest };
 // 80 the docs suggest for an explicit --fifo.
 inline constexpr int kBestFifoPriority = 40;
 
+// The slice the control loop (when not real-time) and the device emulators ask for: the
+// smallest the kernel accepts. Their work per wake-up is tens of microseconds.
+inline constexpr std::uint32_t kShortSliceUs = 100;
+
 struct ClassPolicy {
   Policy policy = Policy::kNormal;
   int nice = 0;                // kNormal and kBatch
   int fifo_priority = 0;       // kFifo
   std::uint64_t cpu_mask = 0;  // bit i: CPU i; 0: any CPU
+  // The time slice asked of the fair scheduler (sched_attr.sched_runtime; EEVDF, Linux 6.12+),
+  // in microseconds, 0 for the kernel's default. A thread with a short slice has an early
+  // virtual deadline when it wakes and preempts a busy thread of equal niceness at once instead
+  // of waiting out that thread's slice. Unprivileged; ignored where the policy is SCHED_FIFO.
+  std::uint32_t slice_us = 0;
 };
 
 struct ThreadPlan {

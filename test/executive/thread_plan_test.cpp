@@ -108,6 +108,43 @@ TEST(ThreadPlan, InProcessDevicesShareTheControlCpusButNeverRealTime) {
   CHECK_EQUAL(p[ThreadClass::kControl].cpu_mask, p[ThreadClass::kDevice].cpu_mask);
 }
 
+// The slice as the kernel reports it back (sched_getattr), or 0 where it cannot be read.
+std::uint64_t observed_slice_ns(ThreadClass c, Result& result) {
+  struct {
+    std::uint32_t size, policy;
+    std::uint64_t flags;
+    std::int32_t nice;
+    std::uint32_t priority;
+    std::uint64_t runtime, deadline, period;
+  } attr{};
+  std::thread t([&] {
+    result = apply_thread_class(c);
+    if (syscall(SYS_sched_getattr, 0, &attr, sizeof attr, 0) != 0) attr.runtime = 0;
+  });
+  t.join();
+  return attr.runtime;
+}
+
+TEST(ThreadPlan, TheDevicesAskTheFairSchedulerForAShortSlice) {
+  const ThreadPlan p = default_thread_plan(2);
+  CHECK_EQUAL(kShortSliceUs, p[ThreadClass::kDevice].slice_us);
+  CHECK_EQUAL(kShortSliceUs, p[ThreadClass::kControl].slice_us);
+  CHECK_EQUAL(0u, p[ThreadClass::kVision].slice_us);
+  for (const auto& c : flat_thread_plan().classes) CHECK_EQUAL(0u, c.slice_us);
+  set_thread_plan(p);
+  Result r;
+  const std::uint64_t slice = observed_slice_ns(ThreadClass::kDevice, r);
+  if (std::string(r.message).find("not supported by this kernel") != std::string::npos) {
+    // Before Linux 6.12 the field is accepted and ignored; the message says so.
+    return;
+  }
+  STRCMP_CONTAINS("device: nice 0, slice 100 us", r.message);
+  CHECK_EQUAL(std::uint64_t{kShortSliceUs} * 1000, slice);
+  // A class without a slice keeps the kernel's default, which is longer.
+  const std::uint64_t vision_slice = observed_slice_ns(ThreadClass::kVision, r);
+  CHECK_TRUE(vision_slice == 0 || vision_slice > std::uint64_t{kShortSliceUs} * 1000);
+}
+
 TEST(ThreadPlan, FifoWhenRequested) {
   const ThreadPlan p = default_thread_plan(2, 80);
   CHECK(p[ThreadClass::kControl].policy == Policy::kFifo);
@@ -186,8 +223,9 @@ TEST(ThreadPlan, CpuMaskIsApplied) {
 TEST(ThreadPlan, DescribeNamesEveryClass) {
   const std::string text = describe(default_thread_plan(4, 80));
   STRCMP_CONTAINS("control=SCHED_FIFO 80 (CPU 3)", text.c_str());
-  STRCMP_CONTAINS("control=best (SCHED_FIFO 40 where permitted) (any CPU)",
+  STRCMP_CONTAINS("control=best (SCHED_FIFO 40 where permitted), slice 100 us (any CPU)",
                   describe(default_thread_plan(2)).c_str());
+  STRCMP_CONTAINS("device=nice 0, slice 100 us (CPU 3)", text.c_str());
   STRCMP_CONTAINS("vision=nice 5 (CPU 1-2)", text.c_str());
   STRCMP_CONTAINS("recorder=SCHED_BATCH nice 10 (CPU 0)", text.c_str());
   STRCMP_CONTAINS("render=SCHED_BATCH nice 15 (CPU 0)", text.c_str());
