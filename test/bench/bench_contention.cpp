@@ -11,7 +11,7 @@
 // p99_ratio (loaded over idle, goal <= 2), loaded_rate_hz, overruns_per_s (goal <= 1; beside it
 // idle_overruns_per_s, the same count with nothing else running), and
 // max_loop_stall_us with recording against the same load without (ratio, goal <= 1.2); the
-// loaded runs with and without recording alternate three times (medians).
+// loaded runs with and without recording alternate five times (medians).
 // p99_ratio's baseline is the idle p99 but at least 10 us (1 % of the period): see main().
 // No scheduling options: the priority plan (firmware_like/thread_plan.hpp) decides; as root or
 // with an rtprio limit that includes SCHED_FIFO for the control loop (each summary says).
@@ -82,12 +82,17 @@ int main() {
 
   std::vector<pid_t> hogs = start_hogs(cpus);
   // A worst stall is one event: the loaded runs with and without recording alternate, `pairs`
-  // times, and each condition's figures are the median over its runs.
-  const int pairs = (quick != nullptr && *quick == '1') ? 1 : 3;
+  // times, and each condition's figures are the median over its runs. Three pairs gave stall
+  // ratios from 0.45 to 2.09 on this VM (the maxima are the host's more than the recorder's);
+  // five make the medians steadier.
+  const int pairs = (quick != nullptr && *quick == '1') ? 1 : 5;
   std::vector<RunFigures> with_recording, without_recording;
   for (int i = 0; i < pairs; ++i) {
     with_recording.push_back(run_ace(ace, recorded, work, "loaded", seconds));
     without_recording.push_back(run_ace(ace, load, work, "no_record", seconds));
+    std::printf("(info) pair %d: worst stall %.0f us recording, %.0f us not; overruns %.0f, %.0f\n",
+                i + 1, with_recording.back().max_us, without_recording.back().max_us,
+                with_recording.back().overruns, without_recording.back().overruns);
   }
   const RunFigures loaded = median_of(with_recording);
   const RunFigures no_record = median_of(without_recording);
