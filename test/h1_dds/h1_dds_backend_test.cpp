@@ -174,3 +174,24 @@ TEST(H1DdsBackend, HandTargetsReachTheServiceMappedAndOrdered) {
   // The right hand (not enabled) is left where it was: open.
   DOUBLES_EQUAL(1.0, rig.sim.with([](H1Sim& x) { return x.hand(0); }), 1e-9);
 }
+
+// A robot that publishes its state but has no subscriber on the command topic (another mode,
+// another firmware) is refused at start: commands into nothing would leave the arms unmoved
+// while the tracking-error rule waits for them to follow.
+TEST(H1DdsBackend, ARobotThatDoesNotListenForCommandsIsRefusedAtStart) {
+  if (!dds::available()) {
+    test_support::report_skip("this build has no Cyclone DDS");
+    return;
+  }
+  SimThread sim;
+  if (const Status s = sim.start(false); !s) FAIL(s.message().c_str());
+  H1DdsConfig c = fast_config(false);
+  c.command_topic = "rt/arm_sdk_unheard";
+  c.setup_timeout = 300 * kNanosPerMilli;
+  H1DdsLink link(c);
+  const Status s = link.start();
+  CHECK_FALSE(s.is_ok());
+  STRCMP_CONTAINS("h1_dds: nobody subscribes to rt/arm_sdk_unheard", s.message().c_str());
+  CHECK_FALSE(link.is_open());
+  sim.stop();
+}
