@@ -112,9 +112,11 @@ Status H1DdsLink::start() {
   // The robot's subscribers, within the same bound: a command written before discovery has
   // matched them is dropped unseen, and the robot would not follow while the arms are told to
   // move (a loaded machine once took long enough for the tracking-error rule to stop the arm).
-  const Nanos now = monotonic_now();
-  const Nanos left = end > now ? end - now : 0;
-  if (!command_writer_.wait_matched(1, left)) {
+  const auto left = [end] {
+    const Nanos now = monotonic_now();
+    return end > now ? end - now : Nanos{0};
+  };
+  if (!command_writer_.wait_matched(1, left())) {
     stop();
     return Status::error(
         "h1_dds: nobody subscribes to " + config_.command_topic + " on domain " +
@@ -122,8 +124,7 @@ Status H1DdsLink::start() {
         std::to_string(config_.setup_timeout / kNanosPerMilli) +
         " ms (the robot publishes its state but nothing on it listens for commands)");
   }
-  if (config_.hands &&
-      !hand_writer_.wait_matched(1, end > monotonic_now() ? end - monotonic_now() : 0)) {
+  if (config_.hands && !hand_writer_.wait_matched(1, left())) {
     stop();
     return Status::error("h1_dds: nobody subscribes to " + config_.hand_command_topic +
                          " (is the Inspire hand service running on the robot?)");

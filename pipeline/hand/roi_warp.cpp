@@ -25,6 +25,20 @@ struct Sampler {
     acc[1] += weight * p[1];
     acc[2] += weight * p[2];
   }
+
+  // Writes the bilinear sample between pixel (ix, iy) and its right and lower neighbours at
+  // fractions (ax, ay) into out[0..2], in [0, 1].
+  void bilinear(int ix, int iy, float ax, float ay, float* out) const {
+    float acc[3] = {0, 0, 0};
+    add(ix, iy, (1 - ax) * (1 - ay), acc);
+    add(ix + 1, iy, ax * (1 - ay), acc);
+    add(ix, iy + 1, (1 - ax) * ay, acc);
+    add(ix + 1, iy + 1, ax * ay, acc);
+    constexpr float kByte = 1.0f / 255.0f;
+    out[0] = acc[0] * kByte;
+    out[1] = acc[1] * kByte;
+    out[2] = acc[2] * kByte;
+  }
 };
 
 // Where output pixel (0, 0) reads and how that point moves along i and j (pixel-centre units).
@@ -111,18 +125,9 @@ void warp_fixed(const RgbImageView& image, const Mapping& m, int size, Border bo
         o[1] = static_cast<float>(bilinear(p0 + 1, p1 + 1, fx, fy)) * kScale;
         o[2] = static_cast<float>(bilinear(p0 + 2, p1 + 2, fx, fy)) * kScale;
       } else {
-        const float ax = static_cast<float>(fx) * kWeightScale;
-        const float ay = static_cast<float>(fy) * kWeightScale;
-        const int cx = static_cast<int>(ix), cy = static_cast<int>(iy);
-        float acc[3] = {0, 0, 0};
-        sampler.add(cx, cy, (1 - ax) * (1 - ay), acc);
-        sampler.add(cx + 1, cy, ax * (1 - ay), acc);
-        sampler.add(cx, cy + 1, (1 - ax) * ay, acc);
-        sampler.add(cx + 1, cy + 1, ax * ay, acc);
-        constexpr float kByte = 1.0f / 255.0f;
-        o[0] = acc[0] * kByte;
-        o[1] = acc[1] * kByte;
-        o[2] = acc[2] * kByte;
+        sampler.bilinear(static_cast<int>(ix), static_cast<int>(iy),
+                         static_cast<float>(fx) * kWeightScale,
+                         static_cast<float>(fy) * kWeightScale, o);
       }
     }
   }
@@ -133,7 +138,6 @@ void warp_fixed(const RgbImageView& image, const Mapping& m, int size, Border bo
 void warp_far(const RgbImageView& image, const Mapping& m, int size, Border border, float* o) {
   const Sampler sampler{image, border};
   constexpr float kLimit = 1.0e7f;
-  constexpr float kByte = 1.0f / 255.0f;
   for (int j = 0; j < size; ++j) {
     for (int i = 0; i < size; ++i, o += 3) {
       const float x = std::clamp(
@@ -142,16 +146,7 @@ void warp_far(const RgbImageView& image, const Mapping& m, int size, Border bord
           m.y00 + m.dyi * static_cast<float>(i) + m.dyj * static_cast<float>(j), -kLimit, kLimit);
       const int ix = static_cast<int>(std::floor(x));
       const int iy = static_cast<int>(std::floor(y));
-      const float ax = x - static_cast<float>(ix);
-      const float ay = y - static_cast<float>(iy);
-      float acc[3] = {0, 0, 0};
-      sampler.add(ix, iy, (1 - ax) * (1 - ay), acc);
-      sampler.add(ix + 1, iy, ax * (1 - ay), acc);
-      sampler.add(ix, iy + 1, (1 - ax) * ay, acc);
-      sampler.add(ix + 1, iy + 1, ax * ay, acc);
-      o[0] = acc[0] * kByte;
-      o[1] = acc[1] * kByte;
-      o[2] = acc[2] * kByte;
+      sampler.bilinear(ix, iy, x - static_cast<float>(ix), y - static_cast<float>(iy), o);
     }
   }
 }

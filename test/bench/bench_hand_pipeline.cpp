@@ -85,24 +85,28 @@ struct Run {
     int frame;
     ace::hand::RotatedRect roi;
   };
-  std::vector<TrackedRoi> tracked_rois;  // with a floor: the tracked frames' ROIs
+  std::vector<TrackedRoi> tracked_rois;  // with keep_rois: the tracked frames' ROIs
   double total_ms = 0;
   int frames = 0;
   int with_hand = 0;
   std::string error;  // why play() returned false
 };
 
+// OpenCV's warp and the tensor it writes, beside ours.
+struct WarpPeer {
+  ace::bench::OpenCvRoiWarp warp{ace::hand::kLandmarkInputSize};
+  std::vector<float> out;
+};
+
 // Warps a tracked frame's ROI into `input` with ours and, beside it, with OpenCV's (the order
 // alternating, so both see the same state of the caches); the first time, compares the two.
 bool time_warps(const ace::hand::RgbImageView& image, const ace::hand::RotatedRect& roi,
-                bool peer_first, std::span<float> input, Run& run) {
-  static ace::bench::OpenCvRoiWarp peer(ace::hand::kLandmarkInputSize);
-  static std::vector<float> peer_out(input.size());
+                bool peer_first, std::span<float> input, WarpPeer& peer, Run& run) {
   constexpr auto border = ace::hand::Border::kReplicate;
   auto time_peer = [&] {
     if (!ace::bench::OpenCvRoiWarp::available()) return;
     const double t0 = now_ms();
-    peer.warp(image, roi, border, peer_out);
+    peer.warp.warp(image, roi, border, peer.out);
     run.peer_warp_ms.push_back(now_ms() - t0);
   };
   if (peer_first) time_peer();
@@ -115,17 +119,17 @@ bool time_warps(const ace::hand::RgbImageView& image, const ace::hand::RotatedRe
   if (ace::bench::OpenCvRoiWarp::available() && run.warp_ms.size() == 1) {
     for (std::size_t k = 0; k < input.size(); ++k) {
       run.peer_max_difference =
-          std::max(run.peer_max_difference, 255.0 * std::fabs(input[k] - peer_out[k]));
+          std::max(run.peer_max_difference, 255.0 * std::fabs(input[k] - peer.out[k]));
     }
   }
   return true;
 }
 
 // Plays the video through a tracker; every `force_every`-th frame (0: never) first forgets the
-// hand so that it runs palm detection. With `floor` (the landmark model loaded on its own), the
-// tracked frames' ROIs are kept for measure_floor().
+// hand so that it runs palm detection. With `keep_rois`, the tracked frames' ROIs are kept for
+// measure_floor().
 bool play(const std::string& video_path, ace::hand::ModelVariant variant, int threads,
-          int max_frames, int force_every, Run& run, ace::hand::Interpreter* floor = nullptr,
+          int max_frames, int force_every, Run& run, bool keep_rois = false,
           ace::hand::HandTrackerOptions options = {}) {
   ace::hand::HandTracker tracker;
   options.threads = threads;
@@ -157,7 +161,7 @@ bool play(const std::string& video_path, ace::hand::ModelVariant variant, int th
     run.total_ms += ms;
     run.frame_ms.push_back(ms);
     (result.ran_detection ? run.detection_ms : run.tracking_ms).push_back(ms);
-    if (floor != nullptr && !result.ran_detection) run.tracked_rois.push_back({index, result.roi});
+    if (keep_rois && !result.ran_detection) run.tracked_rois.push_back({index, result.roi});
     run.with_hand += result.hand_present ? 1 : 0;
     ++run.frames;
     ++index;
@@ -173,12 +177,14 @@ bool play(const std::string& video_path, ace::hand::ModelVariant variant, int th
 bool measure_floor(const std::string& video_path, ace::hand::Interpreter& floor, Run& run) {
   ace::hand::VideoFrames video;
   if (!video.open(video_path)) return false;
+  WarpPeer peer;
+  peer.out.resize(floor.input().size());
   int index = 0;
   std::size_t next = 0;
   while (next < run.tracked_rois.size() && video.next()) {
     if (run.tracked_rois[next].frame == index) {
       if (!time_warps(video.frame(), run.tracked_rois[next].roi, index % 2 == 1, floor.input(),
-                      run)) {
+                      peer, run)) {
         return false;
       }
       const double i0 = now_ms();
@@ -321,7 +327,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   Run plain;
-  if (!play(video, ModelVariant::kFull, 1, max_frames, 0, plain, &floor)) {
+  if (!play(video, ModelVariant::kFull, 1, max_frames, 0, plain, true)) {
     std::fprintf(stderr, "bench_hand_pipeline: %s (run scripts/fetch-models)\n",
                  plain.error.c_str());
     return 1;
@@ -375,8 +381,7 @@ int main(int argc, char** argv) {
   const Shortened shortened[] = {{"lite_detector", lite_detector}, {"split", split}};
   for (const Shortened& option : shortened) {
     Run forced_option;
-    if (play(video, ModelVariant::kFull, 1, max_frames, 10, forced_option, nullptr,
-             option.options) &&
+    if (play(video, ModelVariant::kFull, 1, max_frames, 10, forced_option, false, option.options) &&
         !forced_option.detection_ms.empty()) {
       const double full_ms = ace::bench::median(forced.detection_ms);
       const double ms = ace::bench::median(forced_option.detection_ms);
@@ -396,7 +401,7 @@ int main(int argc, char** argv) {
     Run loaded_option[std::size(shortened)];
     bool ok_option[std::size(shortened)] = {};
     for (std::size_t i = 0; i < std::size(shortened); ++i) {
-      ok_option[i] = play(video, ModelVariant::kFull, 1, frames, 10, loaded_option[i], nullptr,
+      ok_option[i] = play(video, ModelVariant::kFull, 1, frames, 10, loaded_option[i], false,
                           shortened[i].options);
     }
     ace::bench::stop_hogs(hogs);

@@ -71,14 +71,19 @@ async function stopRun(run) {
   await exited;
 }
 
-// `ace run ... --web 127.0.0.1:0`: the child and the console's address once it printed it.
-async function startRun(args) {
+// `ace run ... --web 127.0.0.1:0`: the child and the console's address once it printed it;
+// everything it prints also goes to `onOutput`. Without an address in 15 s the child is stopped.
+async function startRun(args, onOutput = () => {}) {
   const run = spawn(ace, ['run', '--web', '127.0.0.1:0', ...args], { stdio: ['ignore', 'pipe', 'pipe'] });
   let output = '';
-  run.stdout.on('data', (d) => { output += d; });
-  run.stderr.on('data', (d) => { output += d; });
+  const take = (d) => { output += d; onOutput(d); };
+  run.stdout.on('data', take);
+  run.stderr.on('data', take);
   const url = await new Promise((resolve, reject) => {
-    const timer = setTimeout(() => reject(new Error(`no console URL:\n${output}`)), 15000);
+    const timer = setTimeout(() => {
+      run.kill('SIGTERM');
+      reject(new Error(`no console URL:\n${output}`));
+    }, 15000);
     run.stdout.on('data', () => {
       const m = output.match(/console on (http:\/\/\S+)/);
       if (m) { clearTimeout(timer); resolve(m[1]); }
@@ -143,20 +148,12 @@ async function main() {
     process.exit(77);
   }
   const dir = mkdtempSync(join(tmpdir(), 'ace-console-'));
-  const run = spawn(ace, ['run', '--web', '127.0.0.1:0', '--record', join(dir, 'eps'),
-    '--record-wait', '--no-keys', '--quiet', '--no-gesture', '--duration', '180'],
-  { stdio: ['ignore', 'pipe', 'pipe'] });
-  run.stdout.on('data', (d) => { runOutput += d; });
-  run.stderr.on('data', (d) => { runOutput += d; });
+  let run;
   let browser;
   try {
-    const url = await new Promise((resolve, reject) => {
-      const timer = setTimeout(() => reject(new Error(`no console URL:\n${runOutput}`)), 15000);
-      run.stdout.on('data', () => {
-        const m = runOutput.match(/console on (http:\/\/\S+)/);
-        if (m) { clearTimeout(timer); resolve(m[1]); }
-      });
-    });
+    let url;
+    ({ run, url } = await startRun(['--record', join(dir, 'eps'), '--record-wait', '--no-keys',
+      '--quiet', '--no-gesture', '--duration', '180'], (d) => { runOutput += d; }));
     browser = await puppeteer.launch({
       executablePath: CHROMIUM,
       userDataDir: join(dir, 'profile'),
@@ -325,7 +322,7 @@ async function main() {
     finished = true;
   } finally {
     if (browser) await browser.close();
-    await stopRun(run);
+    if (run) await stopRun(run);
     rmSync(dir, { recursive: true, force: true });
   }
 }

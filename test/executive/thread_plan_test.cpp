@@ -34,7 +34,17 @@ int expected_nice(int class_nice) {
 struct Observed {
   int policy = -1;
   int nice = -100;
+  std::uint64_t slice_ns = 0;  // the fair-scheduler slice (sched_getattr); 0 where unreadable
   Result result;
+};
+
+// The kernel's struct sched_attr, as far as the slice.
+struct SchedAttr {
+  std::uint32_t size, policy;
+  std::uint64_t flags;
+  std::int32_t nice;
+  std::uint32_t priority;
+  std::uint64_t runtime, deadline, period;
 };
 
 // Runs apply_thread_class on a new thread (so the test thread keeps its own settings).
@@ -44,6 +54,8 @@ Observed observe(ThreadClass c) {
     o.result = apply_thread_class(c);
     o.policy = sched_getscheduler(0);
     o.nice = getpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)));
+    SchedAttr attr{};
+    if (syscall(SYS_sched_getattr, 0, &attr, sizeof attr, 0) == 0) o.slice_ns = attr.runtime;
   });
   t.join();
   return o;
@@ -108,23 +120,6 @@ TEST(ThreadPlan, InProcessDevicesShareTheControlCpusButNeverRealTime) {
   CHECK_EQUAL(p[ThreadClass::kControl].cpu_mask, p[ThreadClass::kDevice].cpu_mask);
 }
 
-// The slice as the kernel reports it back (sched_getattr), or 0 where it cannot be read.
-std::uint64_t observed_slice_ns(ThreadClass c, Result& result) {
-  struct {
-    std::uint32_t size, policy;
-    std::uint64_t flags;
-    std::int32_t nice;
-    std::uint32_t priority;
-    std::uint64_t runtime, deadline, period;
-  } attr{};
-  std::thread t([&] {
-    result = apply_thread_class(c);
-    if (syscall(SYS_sched_getattr, 0, &attr, sizeof attr, 0) != 0) attr.runtime = 0;
-  });
-  t.join();
-  return attr.runtime;
-}
-
 TEST(ThreadPlan, TheDevicesAskTheFairSchedulerForAShortSlice) {
   const ThreadPlan p = default_thread_plan(2);
   CHECK_EQUAL(kShortSliceUs, p[ThreadClass::kDevice].slice_us);
@@ -132,16 +127,16 @@ TEST(ThreadPlan, TheDevicesAskTheFairSchedulerForAShortSlice) {
   CHECK_EQUAL(0u, p[ThreadClass::kVision].slice_us);
   for (const auto& c : flat_thread_plan().classes) CHECK_EQUAL(0u, c.slice_us);
   set_thread_plan(p);
-  Result r;
-  const std::uint64_t slice = observed_slice_ns(ThreadClass::kDevice, r);
-  if (std::string(r.message).find("not supported by this kernel") != std::string::npos) {
+  const Observed device = observe(ThreadClass::kDevice);
+  if (std::string(device.result.message).find("not supported by this kernel") !=
+      std::string::npos) {
     // Before Linux 6.12 the field is accepted and ignored; the message says so.
     return;
   }
-  STRCMP_CONTAINS("device: nice 0, slice 100 us", r.message);
-  CHECK_EQUAL(std::uint64_t{kShortSliceUs} * 1000, slice);
+  STRCMP_CONTAINS("device: nice 0, slice 100 us", device.result.message);
+  CHECK_EQUAL(std::uint64_t{kShortSliceUs} * 1000, device.slice_ns);
   // A class without a slice keeps the kernel's default, which is longer.
-  const std::uint64_t vision_slice = observed_slice_ns(ThreadClass::kVision, r);
+  const std::uint64_t vision_slice = observe(ThreadClass::kVision).slice_ns;
   CHECK_TRUE(vision_slice == 0 || vision_slice > std::uint64_t{kShortSliceUs} * 1000);
 }
 
