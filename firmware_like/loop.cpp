@@ -44,6 +44,11 @@ Status Loop::configure() {
   if (config_.period <= 0) {
     return Status::error(std::string("loop '") + config_.name + "': period must be positive");
   }
+  if (config_.polls < 1 || config_.polls > kMaxPolls || config_.period / config_.polls <= 0) {
+    return Status::error(std::string("loop '") + config_.name + "': polls must be 1.." +
+                         std::to_string(kMaxPolls) + " and leave a positive interval, not " +
+                         std::to_string(config_.polls));
+  }
   for (std::size_t i = 0; i < count_; ++i) {
     if (states_[i] != StageState::Unconfigured) continue;
     Status s = stages_[i]->configure();
@@ -108,8 +113,9 @@ void Loop::run_one_cycle(Nanos deadline) noexcept {
   }
   const Nanos start = clock_.now();
   wake_latency_.record(start - deadline);
+  const Nanos tick = this->tick();
   if (previous_start_valid_) {
-    period_error_.record(std::llabs(start - previous_start_ - config_.period));
+    period_error_.record(std::llabs(start - previous_start_ - tick));
   }
   const CycleInfo info{counters_.cycles, deadline, start, config_.period};
   Nanos t0 = start;
@@ -124,18 +130,19 @@ void Loop::run_one_cycle(Nanos deadline) noexcept {
   last_cycle_ = end - start;
   ++counters_.cycles;
 
-  Nanos next = deadline + config_.period;
+  Nanos next = deadline + tick;
   if (end > next) {
-    // Skip every deadline already passed: resume on the first one still in the future.
-    const Nanos late = end - next;
-    const auto missed = static_cast<std::uint64_t>(late / config_.period) + 1;
-    next += static_cast<Nanos>(missed) * config_.period;
-    ++counters_.overruns;
-    counters_.missed += missed;
+    // Resume on the first wake-up still in the future, never bursting to catch up.
+    next = deadline + tick * (1 + (end - deadline) / tick);
     previous_start_valid_ = false;
-    if (faults_ != nullptr) faults_->raise(Fault::LoopOverrun);
   } else {
     previous_start_valid_ = true;
+  }
+  if (end > deadline + config_.period) {
+    // Late by whole periods: every period deadline run past is missed.
+    ++counters_.overruns;
+    counters_.missed += static_cast<std::uint64_t>((end - deadline) / config_.period);
+    if (faults_ != nullptr) faults_->raise(Fault::LoopOverrun);
   }
   previous_start_ = start;
   next_deadline_ = next;

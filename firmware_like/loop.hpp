@@ -4,6 +4,13 @@
 // A cycle that ends after the next deadline is counted as an overrun; the deadlines it ran
 // past are counted as missed and skipped, so the schedule moves ahead by whole periods and
 // never bursts to catch up. Timing statistics live in constant memory.
+//
+// A loop fed by a device with its own clock (a camera) may poll: it wakes `polls` times per
+// period on a grid of period / polls and its stages return at once when nothing new came. A
+// frame that arrives just after a wake-up then waits a fraction of a period instead of being
+// superseded by the next one. Overruns and missed deadlines are still counted in periods: a
+// cycle is late only when it ends more than a whole period after it began on the grid; the
+// poll wake-ups it ran past are skipped silently.
 
 #include <array>
 #include <atomic>
@@ -33,6 +40,8 @@ struct LoopConfig {
   // The thread's class in the priority plan (firmware_like/thread_plan.hpp), applied when no
   // explicit priority or CPU above is given.
   rt::ThreadClass thread_class = rt::ThreadClass::kControl;
+  // Wake-ups per period (1..kMaxPolls); see the top of this file.
+  int polls = 1;
 };
 
 // A small snapshot published while the loop runs, for status lines in other threads.
@@ -56,6 +65,7 @@ struct LoopCounters {
 class Loop {
  public:
   static constexpr std::size_t kMaxStages = 16;
+  static constexpr int kMaxPolls = 16;
 
   Loop(const LoopConfig& config, Clock& clock, FaultWord* faults = nullptr);
   Loop(const Loop&) = delete;
@@ -81,7 +91,10 @@ class Loop {
   const LoopCounters& counters() const noexcept { return counters_; }
   // Wake-up lateness: start of a cycle minus its deadline.
   const TimingStats& wake_latency() const noexcept { return wake_latency_; }
-  // |interval between consecutive cycle starts - period|, over cycles not following an overrun.
+  // The wake-up grid: period / polls.
+  Nanos tick() const noexcept { return config_.period / config_.polls; }
+  // |interval between consecutive cycle starts - tick|, over cycles whose previous cycle ended
+  // before the next wake-up.
   const TimingStats& period_error() const noexcept { return period_error_; }
   // Duration of a whole cycle (all stages).
   const TimingStats& cycle_time() const noexcept { return cycle_time_; }

@@ -18,8 +18,12 @@ void print_timing(std::FILE* out, const char* label, const TimingStats& stats) {
 
 void print_loop_report(std::FILE* out, const Loop& loop) {
   const LoopCounters& c = loop.counters();
-  std::fprintf(out, "  loop '%s' at %.1f Hz: %llu cycles, %llu overruns, %llu missed deadlines\n",
-               loop.config().name, 1e9 / static_cast<double>(loop.config().period),
+  char polls[40] = "";
+  if (loop.config().polls > 1) {
+    std::snprintf(polls, sizeof polls, ", polled %d times a period", loop.config().polls);
+  }
+  std::fprintf(out, "  loop '%s' at %.1f Hz%s: %llu cycles, %llu overruns, %llu missed deadlines\n",
+               loop.config().name, 1e9 / static_cast<double>(loop.config().period), polls,
                static_cast<unsigned long long>(c.cycles),
                static_cast<unsigned long long>(c.overruns),
                static_cast<unsigned long long>(c.missed));

@@ -235,6 +235,11 @@ Status Pipeline::build(const RunConfig& config) {
     vc.name = s == 0 ? "vision_left" : "vision_right";
     vc.period = period_of(config_.vision_rate_hz);
     vc.thread_class = rt::ThreadClass::kVision;
+    // A scripted hand is computed on the loop's own clock, once a period.
+    vc.polls =
+        h->settings().source == HandSource::video || h->settings().source == HandSource::camera
+            ? config_.vision_polls
+            : 1;
     loop = std::make_unique<Loop>(vc, clock_, &loop_faults_);
     if (Status st = loop->add(*h); !st) return st;
     if (Status st = executive_->add(*loop); !st) return st;
@@ -496,8 +501,10 @@ LiveFigures Pipeline::sample_live_figures() noexcept {
     const LoopSnapshot previous = vision_snapshots_[s];
     if (vision_[s]->snapshots().read_new(vision_snapshots_[s]) && previous.stamp != 0 &&
         vision_snapshots_[s].stamp > previous.stamp) {
-      vision_rates_hz_[s] = static_cast<double>(vision_snapshots_[s].cycles - previous.cycles) *
-                            1e9 / static_cast<double>(vision_snapshots_[s].stamp - previous.stamp);
+      // In periods, not wake-ups: the rate the loop keeps, whatever its polls.
+      vision_rates_hz_[s] = static_cast<double>(vision_snapshots_[s].cycles - previous.cycles) /
+                            vision_[s]->config().polls * 1e9 /
+                            static_cast<double>(vision_snapshots_[s].stamp - previous.stamp);
     }
     f.vision[s] = loop_figures(vision_snapshots_[s], vision_rates_hz_[s]);
   }

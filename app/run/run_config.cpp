@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <utility>
 
+#include "firmware_like/loop.hpp"
 #include "firmware_like/thread_plan.hpp"
 
 #include <cmath>
@@ -462,13 +463,15 @@ Status read_all(const YamlMap& root, RunConfig& c) {
 
   YamlMap loops;
   if (Status s = root.map("loops", loops); !s) return s;
-  if (Status s = loops.check_keys({"rate_hz", "vision_rate_hz", "command_rate_hz", "fifo_priority",
-                                   "cpu", "spin_us", "vision_cpus", "other_cpus", "thread_plan"});
+  if (Status s = loops.check_keys({"rate_hz", "vision_rate_hz", "vision_polls", "command_rate_hz",
+                                   "fifo_priority", "cpu", "spin_us", "vision_cpus", "other_cpus",
+                                   "thread_plan"});
       !s)
     return s;
   for (Status s :
        {loops.read("rate_hz", c.rate_hz, 1.0, 20000.0),
         loops.read("vision_rate_hz", c.vision_rate_hz, 1.0, 1000.0),
+        loops.read("vision_polls", c.vision_polls, 1, Loop::kMaxPolls),
         // A robot takes each command as its next set point: below 30 Hz one step of the chain's
         // velocity limit spans more motion than a servo-mode controller accepts in one jump.
         loops.read("command_rate_hz", c.command_rate_hz, 30.0, 20000.0),

@@ -159,8 +159,11 @@ struct RunConfig {
   std::string platform = "xarm7_ability";
 
   // Loops.
-  double rate_hz = 1000.0;         // control loop
-  double vision_rate_hz = 30.0;    // hand stage (camera rate)
+  double rate_hz = 1000.0;       // control loop
+  double vision_rate_hz = 30.0;  // hand stage (camera rate)
+  // Vision wake-ups per camera period (firmware_like/loop.hpp): a camera runs on its own clock,
+  // and a loop waking once a period supersedes every frame that comes just after a wake-up.
+  int vision_polls = 2;
   double command_rate_hz = 250.0;  // robot commands (<= rate_hz; a divisor of it is best)
   int control_fifo_priority = 0;   // 1..99 SCHED_FIFO; 0 the best permitted; -1 normal policy
   int control_cpu = -1;

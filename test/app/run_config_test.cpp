@@ -106,6 +106,16 @@ TEST(RunConfig, TheThreadPlanIsPlannedUnlessAskedFlat) {
   CHECK_FALSE(c.flat_thread_plan);
 }
 
+TEST(RunConfig, VisionLoopsPollTwiceACameraPeriodUnlessToldOtherwise) {
+  app::RunConfig c = app::default_run_config();
+  CHECK_EQUAL(2, c.vision_polls);
+  CHECK_TRUE(app::parse_run_config("loops: {vision_polls: 1}\n", "p.yaml", c).is_ok());
+  CHECK_EQUAL(1, c.vision_polls);
+  STRCMP_CONTAINS("key 'loops.vision_polls': must be in [1, 16] (got 0)",
+                  error_of("loops: {vision_polls: 0}\n").c_str());
+  STRCMP_CONTAINS("key 'loops.vision_polls'", error_of("loops: {vision_polls: 1.5}\n").c_str());
+}
+
 TEST(RunConfig, CrossKeyRules) {
   STRCMP_CONTAINS("drives robot.left", error_of("robot:\n  left: {enabled: false}\n").c_str());
   STRCMP_CONTAINS("mapping: mapping key 'left.",
