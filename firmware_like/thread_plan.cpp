@@ -131,7 +131,7 @@ const char* to_string(ThreadClass c) noexcept {
   return "?";
 }
 
-ThreadPlan default_thread_plan(int cpus, int control_fifo) {
+ThreadPlan default_thread_plan(int cpus, int control_fifo, int quiet_cpu) {
   ThreadPlan plan;
   auto& control = plan[ThreadClass::kControl];
   if (control_fifo > 0) {
@@ -162,6 +162,11 @@ ThreadPlan default_thread_plan(int cpus, int control_fifo) {
   // Never real-time: a FIFO emulator starves the normal-priority peers it serves (a vendor SDK's
   // report threads, a test's client) whenever it is busy. Nice 0 on the control loop's CPUs.
   plan[ThreadClass::kDevice].cpu_mask = control.cpu_mask;
+  // Below 4 cores the emulators stay free: pinned beside the control loop they would wait out
+  // whatever busy thread shares that one CPU with it.
+  if (cpus < 4 && quiet_cpu >= 0 && quiet_cpu < cpus && quiet_cpu < 64) {
+    control.cpu_mask = range_mask(quiet_cpu, quiet_cpu);
+  }
   return plan;
 }
 

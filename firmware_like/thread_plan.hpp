@@ -19,9 +19,11 @@
 //   render    PNG frames of the robot: SCHED_BATCH, nice 15 (frames are skipped, never waited
 //             for)
 //
-// Default CPU sets by core count: 2 cores, none (the priorities decide); 4 cores, control on the
-// last core, vision on the two before it, the rest on core 0; 8 and more, control on the last,
-// vision on the four before it, the rest on the others. Threads apply their class themselves as
+// Default CPU sets by core count: 2 and 3 cores, none (the priorities decide), or, when asked
+// (quiet_cpu below), the control loop alone on the CPU the devices interrupt clearly least
+// (firmware_like/interrupt_load.hpp); 4 cores, control on the last core, vision on the two before
+// it, the rest on core 0; 8 and more, control on the last, vision on the four before it, the
+// rest on the others. Threads apply their class themselves as
 // they start (apply_thread_class); the plan is set once before any of them starts.
 
 #include <array>
@@ -68,7 +70,8 @@ struct ThreadPlan {
 
 // The default plan for a machine with `cpus` online CPUs; control_fifo > 0 asks SCHED_FIFO at
 // that priority for the control loop, 0 the best available (kBest), < 0 the normal policy.
-ThreadPlan default_thread_plan(int cpus, int control_fifo = 0);
+// quiet_cpu >= 0 (quietest_cpu()) is where the control loop goes on fewer than 4 CPUs.
+ThreadPlan default_thread_plan(int cpus, int control_fifo = 0, int quiet_cpu = -1);
 
 // No plan: every class SCHED_OTHER at nice 0 on any CPU, what a program gets that sets nothing
 // (`loops.thread_plan: flat`; the contention bench's "before").

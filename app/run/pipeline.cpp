@@ -10,6 +10,7 @@
 #include "app/run/backend_factory.hpp"
 #include "app/run/chain_settings.hpp"
 #include "app/run/wire_backends.hpp"
+#include "firmware_like/interrupt_load.hpp"
 #include "firmware_like/report.hpp"
 #include "hal/dynamixel/emulator_motion.hpp"
 #include "hal/h1_dds/h1_dds_arm.hpp"
@@ -153,9 +154,23 @@ Status Pipeline::build_robot_arm(int r) {
 // bridges start theirs after build()).
 Status Pipeline::set_thread_plan() {
   const int cpus = static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN));
-  rt::ThreadPlan plan = config_.flat_thread_plan
-                            ? rt::flat_thread_plan()
-                            : rt::default_thread_plan(cpus, config_.control_fifo_priority);
+  const std::vector<rt::CpuInterrupts> interrupts =
+      cpus < 4 && config_.quiet_cpu ? rt::device_interrupts_per_cpu(rt::read_proc_interrupts())
+                                    : std::vector<rt::CpuInterrupts>{};
+  const int quiet_cpu = rt::quietest_cpu(interrupts);
+  plan_note_.clear();
+  if (quiet_cpu >= 0 && !config_.flat_thread_plan && config_.control_cpu < 0) {
+    plan_note_ = "control loop on CPU " + std::to_string(quiet_cpu) +
+                 ", the one the devices interrupt least (since boot:";
+    for (const rt::CpuInterrupts& c : interrupts) {
+      plan_note_ += " CPU " + std::to_string(c.cpu) + " " + std::to_string(c.count);
+    }
+    plan_note_ += ")";
+  }
+  rt::ThreadPlan plan =
+      config_.flat_thread_plan
+          ? rt::flat_thread_plan()
+          : rt::default_thread_plan(cpus, config_.control_fifo_priority, quiet_cpu);
   std::uint64_t mask = 0;
   std::string why;
   if (!config_.vision_cpus.empty()) {
@@ -528,6 +543,7 @@ void Pipeline::print_summary(std::FILE* out) {
                mode != config_.mapping.mode ? ", started in " : "",
                mode != config_.mapping.mode ? mapping::to_string(config_.mapping.mode) : "");
   std::fprintf(out, "  thread plan: %s\n", rt::describe(rt::thread_plan()).c_str());
+  if (!plan_note_.empty()) std::fprintf(out, "    %s\n", plan_note_.c_str());
   for (std::size_t i = 0; i < executive_->loop_count(); ++i) {
     print_loop_report(out, executive_->loop(i));
     const auto& rt = executive_->rt_report(i);

@@ -164,8 +164,10 @@ class Pipeline {
   std::array<LoopSnapshot, 2> vision_snapshots_{};
   std::array<double, 2> vision_rates_hz_{};
   FaultSiteMask lost_cameras_;
+  std::string plan_note_;  // why the plan placed the control loop where it did, or ""
   const Loop* first_vision_loop() const noexcept;
   Status set_thread_plan();
+
   bool built_ = false;
   bool started_ = false;
 };

@@ -174,6 +174,10 @@ struct RunConfig {
   // loops.thread_plan: "planned" (firmware_like/thread_plan.hpp) or "flat" (every thread at
   // normal priority, no CPU sets: for comparison only, docs/executive.md).
   bool flat_thread_plan = false;
+  // loops.quiet_cpu: below 4 cores, the control loop on the CPU the devices interrupt clearly
+  // least (firmware_like/interrupt_load.hpp); false (the default, docs/executive.md says why)
+  // leaves it on any CPU.
+  bool quiet_cpu = false;
   // The control loop busy-waits this last stretch before each deadline (docs/executive.md):
   // waking a sleeping core costs more than that on most boards and every virtual machine.
   double control_spin_us = 100.0;

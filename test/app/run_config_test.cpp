@@ -116,6 +116,15 @@ TEST(RunConfig, VisionLoopsPollTwiceACameraPeriodUnlessToldOtherwise) {
   STRCMP_CONTAINS("key 'loops.vision_polls'", error_of("loops: {vision_polls: 1.5}\n").c_str());
 }
 
+TEST(RunConfig, TheQuietCpuChoiceIsOffUnlessAsked) {
+  app::RunConfig c = app::default_run_config();
+  CHECK_FALSE(c.quiet_cpu);
+  CHECK_TRUE(app::parse_run_config("loops: {quiet_cpu: true}\n", "q.yaml", c).is_ok());
+  CHECK_TRUE(c.quiet_cpu);
+  STRCMP_CONTAINS("key 'loops.quiet_cpu': must be true or false",
+                  error_of("loops: {quiet_cpu: 0}\n").c_str());
+}
+
 TEST(RunConfig, CrossKeyRules) {
   STRCMP_CONTAINS("drives robot.left", error_of("robot:\n  left: {enabled: false}\n").c_str());
   STRCMP_CONTAINS("mapping: mapping key 'left.",

@@ -85,6 +85,22 @@ TEST(ThreadPlan, TwoCoresPinNothingAndOrderTheClasses) {
   CHECK_EQUAL(15, p[ThreadClass::kRender].nice);
 }
 
+TEST(ThreadPlan, BelowFourCoresTheControlLoopAloneGoesToTheQuietCpu) {
+  for (int cpus : {2, 3}) {
+    const ThreadPlan p = default_thread_plan(cpus, 0, 0);
+    CHECK_EQUAL(1u, p[ThreadClass::kControl].cpu_mask);
+    for (auto c : {ThreadClass::kDevice, ThreadClass::kVision, ThreadClass::kRecorder}) {
+      CHECK_EQUAL(0u, p[c].cpu_mask);
+    }
+  }
+  CHECK_EQUAL(2u, default_thread_plan(2, 0, 1)[ThreadClass::kControl].cpu_mask);
+  // No quiet CPU, or one the machine does not have: nothing pinned.
+  CHECK_EQUAL(0u, default_thread_plan(2, 0, -1)[ThreadClass::kControl].cpu_mask);
+  CHECK_EQUAL(0u, default_thread_plan(2, 0, 5)[ThreadClass::kControl].cpu_mask);
+  // Four cores and more keep their own layout: control on the last core.
+  CHECK_EQUAL(8u, default_thread_plan(4, 0, 0)[ThreadClass::kControl].cpu_mask);
+}
+
 TEST(ThreadPlan, TheFlatPlanLeavesEveryThreadAtNormalPriority) {
   const ThreadPlan p = flat_thread_plan();
   for (const auto& c : p.classes) {
