@@ -47,7 +47,8 @@ std::vector<CpuInterrupts> device_interrupts_per_cpu(std::string_view text) {
     }
     const std::string_view label = next_token(line);
     std::uint64_t irq = 0;
-    if (label.size() < 2 || label.back() != ':' || !parse_number(label.substr(0, label.size() - 1), irq))
+    if (label.size() < 2 || label.back() != ':' ||
+        !parse_number(label.substr(0, label.size() - 1), irq))
       continue;
     for (CpuInterrupts& column : per_cpu) {
       std::uint64_t count = 0;
