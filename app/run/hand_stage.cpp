@@ -7,7 +7,7 @@
 namespace ace::app {
 
 Status HandStage::configure() {
-  if (config_.source == HandSource::video || config_.source == HandSource::camera) {
+  if (tracks_frames(config_.source)) {
     const bool live = config_.source == HandSource::camera;
     tracker_ = std::make_unique<hand::HandTracker>();
     if (preview_channel_ != nullptr && !preview_) preview_ = std::make_unique<CameraPreview>();

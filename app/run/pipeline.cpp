@@ -80,8 +80,7 @@ Status Pipeline::build_exo(int e) {
 
   // One camera per exoskeleton arm, each with its own feeder: an arm without one (no video or
   // device for it) has no hand stage, so its hand holds.
-  const bool tracked =
-      config_.hand_source == HandSource::video || config_.hand_source == HandSource::camera;
+  const bool tracked = tracks_frames(config_.hand_source);
   const HandInputSettings* input = tracked ? hand_input_of(config_, e) : nullptr;
   if (config_.hand_source != HandSource::none && (!tracked || input != nullptr)) {
     const int r =
@@ -154,12 +153,15 @@ Status Pipeline::build_robot_arm(int r) {
 // bridges start theirs after build()).
 Status Pipeline::set_thread_plan() {
   const int cpus = static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN));
+  // Only asked for, below four cores, and where nothing else places the control loop.
+  const bool look =
+      config_.quiet_cpu && cpus < 4 && !config_.flat_thread_plan && config_.control_cpu < 0;
   const std::vector<rt::CpuInterrupts> interrupts =
-      cpus < 4 && config_.quiet_cpu ? rt::device_interrupts_per_cpu(rt::read_proc_interrupts())
-                                    : std::vector<rt::CpuInterrupts>{};
+      look ? rt::device_interrupts_per_cpu(rt::read_proc_interrupts())
+           : std::vector<rt::CpuInterrupts>{};
   const int quiet_cpu = rt::quietest_cpu(interrupts);
   plan_note_.clear();
-  if (quiet_cpu >= 0 && !config_.flat_thread_plan && config_.control_cpu < 0) {
+  if (quiet_cpu >= 0) {
     plan_note_ = "control loop on CPU " + std::to_string(quiet_cpu) +
                  ", the one the devices interrupt least (since boot:";
     for (const rt::CpuInterrupts& c : interrupts) {
@@ -251,10 +253,7 @@ Status Pipeline::build(const RunConfig& config) {
     vc.period = period_of(config_.vision_rate_hz);
     vc.thread_class = rt::ThreadClass::kVision;
     // A scripted hand is computed on the loop's own clock, once a period.
-    vc.polls =
-        h->settings().source == HandSource::video || h->settings().source == HandSource::camera
-            ? config_.vision_polls
-            : 1;
+    vc.polls = tracks_frames(h->settings().source) ? config_.vision_polls : 1;
     loop = std::make_unique<Loop>(vc, clock_, &loop_faults_);
     if (Status st = loop->add(*h); !st) return st;
     if (Status st = executive_->add(*loop); !st) return st;
@@ -298,8 +297,7 @@ TargetChannel* Pipeline::enable_target_channel() {
 PreviewChannel* Pipeline::enable_camera_preview(int exo_side, Nanos interval) {
   const auto e = static_cast<std::size_t>(exo_side);
   HandStage* stage = hands_[e].get();
-  if (stage == nullptr || (stage->settings().source != HandSource::video &&
-                           stage->settings().source != HandSource::camera)) {
+  if (stage == nullptr || !tracks_frames(stage->settings().source)) {
     return nullptr;
   }
   if (!preview_channels_[e]) preview_channels_[e] = std::make_unique<PreviewChannel>();

@@ -156,8 +156,7 @@ Status RecordBridge::start(Pipeline& pipeline, const RecordOptions& options, Tap
   HandStage* camera_stages[2] = {nullptr, nullptr};
   std::string camera_sources[2];
   cameras_.clear();
-  const bool tracked =
-      config.hand_source == HandSource::video || config.hand_source == HandSource::camera;
+  const bool tracked = tracks_frames(config.hand_source);
   for (int s = 0; s < 2 && tracked; ++s) {
     // Before the stages configure: the feeders do not exist yet, their settings do.
     const HandStage* stage = pipeline.hand_stage(s);

@@ -547,7 +547,7 @@ Status read_all(const YamlMap& root, RunConfig& c) {
   if (!hand_detector.empty())
     c.hand_detector = hand_detector == "lite" ? HandModel::lite : HandModel::full;
   c.hand_precision = hand::parse_precision(hand_precision).value_or(hand::Precision::kFp32);
-  if (c.hand_source == HandSource::video || c.hand_source == HandSource::camera) {
+  if (tracks_frames(c.hand_source)) {
     const bool video = c.hand_source == HandSource::video;
     if (hand_input_of(c, 0) == nullptr && hand_input_of(c, 1) == nullptr) {
       return hand.error("source", video ? "video needs a video: hand.video (the right arm's), "

@@ -22,6 +22,10 @@ namespace ace::app {
 
 enum class ExoSource { emulator, serial };
 enum class HandSource { scripted, video, camera, none };
+// A video or a camera: frames on the source's own clock, through a feeder and the tracker.
+constexpr bool tracks_frames(HandSource s) noexcept {
+  return s == HandSource::video || s == HandSource::camera;
+}
 // The hand tracker's model pair (pipeline/hand/hand_tracker.hpp): full, or lite for slow CPUs.
 enum class HandModel { full, lite };
 // What a robot arm carries at its wrist.
