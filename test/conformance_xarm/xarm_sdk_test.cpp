@@ -68,6 +68,19 @@ LatencyLog& latencies() {
   return log;
 }
 
+// The number of threads in this process (/proc/self/status), or -1.
+int threads_in_this_process() {
+  std::FILE* f = std::fopen("/proc/self/status", "r");
+  if (f == nullptr) return -1;
+  int threads = -1;
+  char line[256];
+  while (std::fgets(line, sizeof line, f) != nullptr) {
+    if (std::sscanf(line, "Threads: %d", &threads) == 1) break;
+  }
+  std::fclose(f);
+  return threads;
+}
+
 // Every XArmAPI made, kept reachable for the life of the process (see the note at the top).
 XArmAPI* kept_alive(XArmAPI* arm) {
   static std::vector<XArmAPI*> all;
@@ -156,11 +169,25 @@ std::array<fp32, 7> joints_of(XArmAPI& arm) {
 
 TEST_GROUP(XarmSdk) {
   Rig rig;
+  int threads_before = -1;
   void setup() override {
     MemoryLeakWarningPlugin::saveAndDisableNewDeleteOverloads();
+    threads_before = threads_in_this_process();
   }
+  // A test ends only when every thread the SDK started for it has ended. A report thread that
+  // lost its emulator retries for up to 2 s and then calls disconnect(), which closes its
+  // sockets' descriptors a second time: by then the next test's XArmAPI may hold those numbers,
+  // and its control connection would vanish under it (ERR_NOTTCP, code 8) in the middle of a
+  // move. Up to 8 s are allowed for the SDK's retry and its thread pool to wind down.
   void teardown() override {
     rig.stop();
+    if (threads_before > 0) {
+      CHECK_TEXT(
+          eventually([&] { return threads_in_this_process() <= threads_before; }, 8.0),
+          ("the SDK's threads outlived the test: " + std::to_string(threads_in_this_process()) +
+           " threads, " + std::to_string(threads_before) + " before it")
+              .c_str());
+    }
     MemoryLeakWarningPlugin::restoreNewDeleteOverloads();
   }
 };
