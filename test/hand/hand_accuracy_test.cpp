@@ -25,6 +25,10 @@ namespace {
 
 constexpr const char* kFixture = "test/fixtures/hand/human_hand_video_full.csv";
 constexpr std::size_t kAccuracyEmulatedFrames = 20;
+// The options change which model runs on which frame, not how a model computes: under qemu they
+// run a detection frame and five tracked ones (about 2.5 s a frame there), enough for both
+// paths; the NEON kernels themselves are measured by Arm64Agreement and MediapipeModels.
+constexpr std::size_t kOptionsEmulatedFrames = 6;
 
 }  // namespace
 
@@ -130,6 +134,7 @@ bool short_run() {
 }
 
 std::size_t frames_to_play(std::size_t all) {
+  if (ace::test_support::under_emulator()) return kOptionsEmulatedFrames;
   return short_run() ? kAccuracyEmulatedFrames : all;
 }
 
@@ -183,7 +188,7 @@ TEST(LandmarkAccuracy, SplitDetectionFramesMeetTheGoals) {
   CHECK_TEXT(straight.acc.mean_px() <= 2.0, summary.c_str());
   CHECK_TEXT(straight.acc.mean_world_mm() <= 5.0, summary.c_str());
   // The first frame only finds the palm: in a short run that one frame is 5 % of them.
-  const double presence_goal = std::min(0.98, (frames - 1.0) / frames);
+  const double presence_goal = std::min(0.98, (frames - 1.0) / frames - 1e-9);
   CHECK_TEXT(straight.acc.presence_agreement() >= presence_goal, summary.c_str());
   if (!short_run()) {
     const Played forced = play(video_path, reference, reference.size(), options, 10);
