@@ -35,7 +35,7 @@ Status Executive::start() {
   if (options_.lock_memory) {
     memory_lock_ = rt::lock_memory();
   } else {
-    std::snprintf(memory_lock_.message, sizeof memory_lock_.message, "memory lock not requested");
+    std::snprintf(memory_lock_.message, sizeof memory_lock_.message, "not locked (not requested)");
   }
   stop_.store(false);
   for (std::size_t i = 0; i < count_; ++i) {

@@ -4,6 +4,7 @@
 #include <sched.h>
 #include <sys/mman.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/utsname.h>
 #include <unistd.h>
 
@@ -28,8 +29,44 @@ Result failure(const char* what, int err, const char* hint) noexcept {
 }
 }  // namespace
 
+namespace {
+
+// CAP_IPC_LOCK in the effective set (/proc/self/status CapEff, bit 14).
+bool has_cap_ipc_lock() noexcept {
+  constexpr unsigned kCapIpcLock = 14;
+  FILE* f = std::fopen("/proc/self/status", "r");
+  if (f == nullptr) return false;
+  char line[256];
+  unsigned long long caps = 0;
+  bool found = false;
+  while (!found && std::fgets(line, sizeof line, f) != nullptr) {
+    found = std::sscanf(line, "CapEff: %llx", &caps) == 1;
+  }
+  std::fclose(f);
+  return found && ((caps >> kCapIpcLock) & 1ULL) != 0;
+}
+
+}  // namespace
+
+bool memory_lock_is_safe(bool unlimited, bool cap_ipc_lock) noexcept {
+  return unlimited || cap_ipc_lock;
+}
+
 Result lock_memory() noexcept {
-  if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) return success("memory locked (mlockall)");
+  rlimit limit{};
+  const bool unlimited = getrlimit(RLIMIT_MEMLOCK, &limit) == 0 && limit.rlim_cur == RLIM_INFINITY;
+  if (!memory_lock_is_safe(unlimited, has_cap_ipc_lock())) {
+    Result r;
+    std::snprintf(r.message, sizeof r.message,
+                  "not locked: the memlock limit is %llu KiB, and once locked every "
+                  "allocation past it would fail; set memlock unlimited (limits.conf; the "
+                  "package does)",
+                  static_cast<unsigned long long>(limit.rlim_cur) / 1024);
+    return r;
+  }
+  if (mlockall(MCL_CURRENT | MCL_FUTURE | MCL_ONFAULT) == 0) {
+    return success("locked (mlockall, on fault)");
+  }
   const int err = errno;
   return failure("mlockall", err,
                  err == ENOMEM || err == EPERM

@@ -11,8 +11,17 @@ struct Result {
   char message[192] = {};
 };
 
-// mlockall(MCL_CURRENT | MCL_FUTURE): no page faults once the loop runs.
+// mlockall(MCL_CURRENT | MCL_FUTURE | MCL_ONFAULT): every page the process has touched or will
+// touch stays in memory, so the loops' code and data cannot be evicted (a recorder filling the
+// page cache would otherwise push out the binary's text, and the next cycle would wait for the
+// disk). ONFAULT leaves the untouched parts of the mapped libraries and thread stacks alone; the
+// loops touch theirs before they start (configure, warm-up, prefault_stack). With MCL_FUTURE
+// every later mapping counts against RLIMIT_MEMLOCK, so under a finite limit without
+// CAP_IPC_LOCK allocations would start failing mid-run: then nothing is locked and the result
+// says which limit to raise.
 Result lock_memory() noexcept;
+// The decision above, for a given limit (`unlimited`, else `limit_bytes`) and capability.
+bool memory_lock_is_safe(bool unlimited, bool cap_ipc_lock) noexcept;
 // SCHED_FIFO at `priority` (1..99) for the calling thread.
 Result set_fifo_priority(int priority) noexcept;
 // Pins the calling thread to one CPU.

@@ -156,7 +156,7 @@ int run_demo(int argc, char** argv, int first) {
     std::printf("    real-time: %s; %s; %s\n", rt.priority.message, rt.affinity.message,
                 rt.timer_slack.message);
   }
-  std::printf("  %s\n", exec.memory_lock().message);
+  std::printf("  memory: %s\n", exec.memory_lock().message);
   print_timing(stdout, "capture->monitor age", monitor.latest_age());
   std::printf(
       "  rings: encoder->smoother %llu pushed, %llu dropped; smoother->monitor %llu "
@@ -251,7 +251,10 @@ constexpr cli::Option kOptions[] = {
      nullptr},
     {"fifo", "PRIORITY", "run the control loop SCHED_FIFO at this priority (1..99)", nullptr},
     {"cpu", "N", "pin the control loop to CPU N", nullptr},
-    {"lock-memory", nullptr, "mlockall before the loops start", nullptr},
+    {"lock-memory", nullptr,
+     "mlockall once the stages are configured (overrides loops.lock_memory; needs memlock "
+     "unlimited or CAP_IPC_LOCK)",
+     nullptr},
     {"quiet", nullptr, "no live status line", nullptr},
     {"demo", nullptr, "run the executive demo rig instead (ace run --demo --help)", nullptr},
 };
@@ -462,6 +465,7 @@ int run(int argc, char** argv, int first) {
   }
   if (args.has("cpu") && !args.get_int("cpu", cpu)) return fail("--cpu needs a whole number", 2);
   if (args.has("fifo")) config.control_fifo_priority = static_cast<int>(fifo);
+  if (args.has("lock-memory")) config.lock_memory = true;
   if (args.has("cpu")) config.control_cpu = static_cast<int>(cpu);
   if (args.has("telemetry")) config.telemetry_file = args.get("telemetry");
   if (args.has("hand-detector")) {

@@ -229,7 +229,9 @@ Status Pipeline::build(const RunConfig& config) {
   cc.cpu = config_.control_cpu;
   cc.spin = static_cast<Nanos>(config_.control_spin_us * 1000.0);
   control_ = std::make_unique<Loop>(cc, clock_, &loop_faults_);
-  executive_ = std::make_unique<Executive>();
+  ExecutiveOptions exec_options;
+  exec_options.lock_memory = config_.lock_memory;
+  executive_ = std::make_unique<Executive>(exec_options);
   for (auto& x : exo_) {
     if (x) {
       if (Status s = control_->add(*x); !s) return s;
@@ -548,6 +550,7 @@ void Pipeline::print_summary(std::FILE* out) {
     std::fprintf(out, "    real-time: %s; %s; %s\n", rt.priority.message, rt.affinity.message,
                  rt.timer_slack.message);
   }
+  std::fprintf(out, "  memory: %s\n", executive_->memory_lock().message);
   std::fprintf(out, "  latency:\n");
   for (int i = 0; i < static_cast<int>(Latency::Count); ++i) {
     const LatencyChannel& c = (*telemetry_)[static_cast<Latency>(i)];

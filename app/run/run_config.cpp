@@ -465,7 +465,7 @@ Status read_all(const YamlMap& root, RunConfig& c) {
   if (Status s = root.map("loops", loops); !s) return s;
   if (Status s = loops.check_keys({"rate_hz", "vision_rate_hz", "vision_polls", "command_rate_hz",
                                    "fifo_priority", "cpu", "spin_us", "vision_cpus", "other_cpus",
-                                   "thread_plan", "quiet_cpu"});
+                                   "thread_plan", "quiet_cpu", "lock_memory"});
       !s)
     return s;
   for (Status s :
@@ -479,7 +479,7 @@ Status read_all(const YamlMap& root, RunConfig& c) {
         loops.read("cpu", c.control_cpu, -1, 1023),
         loops.read("spin_us", c.control_spin_us, 0.0, 1000.0),
         loops.read("vision_cpus", c.vision_cpus), loops.read("other_cpus", c.other_cpus),
-        loops.read("quiet_cpu", c.quiet_cpu)}) {
+        loops.read("quiet_cpu", c.quiet_cpu), loops.read("lock_memory", c.lock_memory)}) {
     if (!s) return s;
   }
   for (const auto& [key, list] :

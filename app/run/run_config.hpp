@@ -182,6 +182,9 @@ struct RunConfig {
   // least (firmware_like/interrupt_load.hpp); false (the default, docs/executive.md says why)
   // leaves it on any CPU.
   bool quiet_cpu = false;
+  // loops.lock_memory (or --lock-memory): mlockall once the stages are configured, where the
+  // memlock limit makes it safe (firmware_like/rt_setup.hpp); the summary says which.
+  bool lock_memory = false;
   // The control loop busy-waits this last stretch before each deadline (docs/executive.md):
   // waking a sleeping core costs more than that on most boards and every virtual machine.
   double control_spin_us = 100.0;

@@ -125,6 +125,15 @@ TEST(RunConfig, TheQuietCpuChoiceIsOffUnlessAsked) {
                   error_of("loops: {quiet_cpu: 0}\n").c_str());
 }
 
+TEST(RunConfig, MemoryIsLockedOnlyWhenAsked) {
+  app::RunConfig c = app::default_run_config();
+  CHECK_FALSE(c.lock_memory);
+  CHECK_TRUE(app::parse_run_config("loops: {lock_memory: true}\n", "m.yaml", c).is_ok());
+  CHECK_TRUE(c.lock_memory);
+  STRCMP_CONTAINS("key 'loops.lock_memory': must be true or false",
+                  error_of("loops: {lock_memory: 1}\n").c_str());
+}
+
 TEST(RunConfig, CrossKeyRules) {
   STRCMP_CONTAINS("drives robot.left", error_of("robot:\n  left: {enabled: false}\n").c_str());
   STRCMP_CONTAINS("mapping: mapping key 'left.",
