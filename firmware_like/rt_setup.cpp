@@ -27,9 +27,6 @@ Result failure(const char* what, int err, const char* hint) noexcept {
                 hint[0] ? "; " : "", hint);
   return r;
 }
-}  // namespace
-
-namespace {
 
 // CAP_IPC_LOCK in the effective set (/proc/self/status CapEff, bit 14).
 bool has_cap_ipc_lock() noexcept {

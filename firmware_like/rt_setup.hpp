@@ -20,7 +20,7 @@ struct Result {
 // CAP_IPC_LOCK allocations would start failing mid-run: then nothing is locked and the result
 // says which limit to raise.
 Result lock_memory() noexcept;
-// The decision above, for a given limit (`unlimited`, else `limit_bytes`) and capability.
+// The decision above: an unlimited RLIMIT_MEMLOCK or CAP_IPC_LOCK.
 bool memory_lock_is_safe(bool unlimited, bool cap_ipc_lock) noexcept;
 // SCHED_FIFO at `priority` (1..99) for the calling thread.
 Result set_fifo_priority(int priority) noexcept;
