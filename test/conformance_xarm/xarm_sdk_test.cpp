@@ -172,6 +172,13 @@ TEST_GROUP(XarmSdk) {
   int threads_before = -1;
   void setup() override {
     MemoryLeakWarningPlugin::saveAndDisableNewDeleteOverloads();
+    // TSan's runtime starts a thread of its own at the process's first pthread_create and keeps
+    // it: one thread made and joined first puts it into every test's baseline, the first's too.
+    static const bool runtime_threads_started = [] {
+      std::thread([] {}).join();
+      return true;
+    }();
+    (void)runtime_threads_started;
     threads_before = threads_in_this_process();
   }
   // A test ends only when every thread the SDK started for it has ended. A report thread that
