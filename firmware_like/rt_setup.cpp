@@ -1,5 +1,7 @@
 #include "firmware_like/rt_setup.hpp"
 
+#include "firmware_like/proc_status.hpp"
+
 #include <pthread.h>
 #include <sched.h>
 #include <sys/mman.h>
@@ -31,16 +33,8 @@ Result failure(const char* what, int err, const char* hint) noexcept {
 // CAP_IPC_LOCK in the effective set (/proc/self/status CapEff, bit 14).
 bool has_cap_ipc_lock() noexcept {
   constexpr unsigned kCapIpcLock = 14;
-  FILE* f = std::fopen("/proc/self/status", "r");
-  if (f == nullptr) return false;
-  char line[256];
   unsigned long long caps = 0;
-  bool found = false;
-  while (!found && std::fgets(line, sizeof line, f) != nullptr) {
-    found = std::sscanf(line, "CapEff: %llx", &caps) == 1;
-  }
-  std::fclose(f);
-  return found && ((caps >> kCapIpcLock) & 1ULL) != 0;
+  return read_proc_self_status("CapEff", caps, 16) && ((caps >> kCapIpcLock) & 1ULL) != 0;
 }
 
 }  // namespace

@@ -24,6 +24,18 @@ std::string error_of(const std::string& text) {
   CHECK_FALSE(s.is_ok());
   return s.message();
 }
+
+// A switch under loops: off by default, on when the key says true, and `bad` (neither true nor
+// false) refused.
+void check_loops_switch_is_off_unless_asked(const std::string& key, bool app::RunConfig::*field,
+                                            const std::string& bad) {
+  app::RunConfig c = app::default_run_config();
+  CHECK_FALSE(c.*field);
+  CHECK_TRUE(app::parse_run_config("loops: {" + key + ": true}\n", key + ".yaml", c).is_ok());
+  CHECK_TRUE(c.*field);
+  STRCMP_CONTAINS(("key 'loops." + key + "': must be true or false").c_str(),
+                  error_of("loops: {" + key + ": " + bad + "}\n").c_str());
+}
 }  // namespace
 
 TEST_GROUP(RunConfig){};
@@ -117,21 +129,11 @@ TEST(RunConfig, VisionLoopsPollTwiceACameraPeriodUnlessToldOtherwise) {
 }
 
 TEST(RunConfig, TheQuietCpuChoiceIsOffUnlessAsked) {
-  app::RunConfig c = app::default_run_config();
-  CHECK_FALSE(c.quiet_cpu);
-  CHECK_TRUE(app::parse_run_config("loops: {quiet_cpu: true}\n", "q.yaml", c).is_ok());
-  CHECK_TRUE(c.quiet_cpu);
-  STRCMP_CONTAINS("key 'loops.quiet_cpu': must be true or false",
-                  error_of("loops: {quiet_cpu: 0}\n").c_str());
+  check_loops_switch_is_off_unless_asked("quiet_cpu", &app::RunConfig::quiet_cpu, "0");
 }
 
 TEST(RunConfig, MemoryIsLockedOnlyWhenAsked) {
-  app::RunConfig c = app::default_run_config();
-  CHECK_FALSE(c.lock_memory);
-  CHECK_TRUE(app::parse_run_config("loops: {lock_memory: true}\n", "m.yaml", c).is_ok());
-  CHECK_TRUE(c.lock_memory);
-  STRCMP_CONTAINS("key 'loops.lock_memory': must be true or false",
-                  error_of("loops: {lock_memory: 1}\n").c_str());
+  check_loops_switch_is_off_unless_asked("lock_memory", &app::RunConfig::lock_memory, "1");
 }
 
 TEST(RunConfig, CrossKeyRules) {

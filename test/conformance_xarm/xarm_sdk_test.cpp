@@ -23,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "firmware_like/proc_status.hpp"
 #include "test/common/skip.hpp"
 #include "test/conformance_xarm/emulator_process.hpp"
 #include "test/conformance_xarm/private_netns.hpp"
@@ -70,15 +71,8 @@ LatencyLog& latencies() {
 
 // The number of threads in this process (/proc/self/status), or -1.
 int threads_in_this_process() {
-  std::FILE* f = std::fopen("/proc/self/status", "r");
-  if (f == nullptr) return -1;
-  int threads = -1;
-  char line[256];
-  while (std::fgets(line, sizeof line, f) != nullptr) {
-    if (std::sscanf(line, "Threads: %d", &threads) == 1) break;
-  }
-  std::fclose(f);
-  return threads;
+  unsigned long long threads = 0;
+  return ace::rt::read_proc_self_status("Threads", threads, 10) ? static_cast<int>(threads) : -1;
 }
 
 // Every XArmAPI made, kept reachable for the life of the process (see the note at the top).
